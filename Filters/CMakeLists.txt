@@ -1,0 +1,13 @@
+set(classes
+  vtkCurveSkeleton)
+set(private_headers
+  vtkPolycubeHexSurface.h)
+set(private_sources
+  vtkPolycubeHexSurface.cxx)
+
+vtk_module_add_module(PolycubeHex::Filters
+  CLASSES ${classes}
+  PRIVATE_HEADERS ${private_headers}
+  SOURCES ${private_sources})
+# The core is linked into this library; BUILD_INTERFACE keeps it out of the module's export set.
+vtk_module_link(PolycubeHex::Filters PRIVATE "$<BUILD_INTERFACE:PolycubeHexCore>")

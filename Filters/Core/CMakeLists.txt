@@ -1,0 +1,12 @@
+# VTK-free algorithms on plain arrays and Eigen. Static and position independent: linked into the VTK
+# module (and so into the ParaView plugin) and into the unit tests, never installed on its own.
+add_library(PolycubeHexCore STATIC
+  MeanCurvatureSkeleton.cxx
+  SkeletonFrames.cxx
+  SkeletonGraph.cxx
+  SurfaceCheck.cxx
+  TriangleMesh.cxx)
+set_target_properties(PolycubeHexCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(PolycubeHexCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
+target_link_libraries(PolycubeHexCore PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL CGAL::Eigen3_support)
+target_compile_options(PolycubeHexCore PRIVATE -Wall -Wextra)

@@ -1,0 +1,223 @@
+#include "SkeletonGraph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <utility>
+
+namespace polycubehex
+{
+
+std::vector<int> SkeletonDegrees(const SkeletonGraph& skeleton)
+{
+  std::vector<int> degree(skeleton.NumberOfPoints(), 0);
+  for (const auto& e : skeleton.Edges)
+  {
+    ++degree[e[0]];
+    ++degree[e[1]];
+  }
+  return degree;
+}
+
+CompressedRows SkeletonAdjacency(const SkeletonGraph& skeleton)
+{
+  std::vector<std::pair<int, int>> pairs;
+  for (const auto& e : skeleton.Edges)
+  {
+    pairs.emplace_back(e[0], e[1]);
+    pairs.emplace_back(e[1], e[0]);
+  }
+  std::sort(pairs.begin(), pairs.end());
+  CompressedRows rows;
+  rows.Offsets.assign(skeleton.NumberOfPoints() + 1, 0);
+  for (const auto& p : pairs)
+  {
+    ++rows.Offsets[p.first + 1];
+    rows.Indices.push_back(p.second);
+  }
+  for (int r = 0; r < skeleton.NumberOfPoints(); ++r)
+  {
+    rows.Offsets[r + 1] += rows.Offsets[r];
+  }
+  return rows;
+}
+
+int SkeletonCycleCount(const SkeletonGraph& skeleton)
+{
+  const int n = skeleton.NumberOfPoints();
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[x] != x)
+    {
+      x = parent[x] = parent[parent[x]];
+    }
+    return x;
+  };
+  int components = n;
+  for (const auto& e : skeleton.Edges)
+  {
+    const int a = find(e[0]), b = find(e[1]);
+    if (a != b)
+    {
+      parent[std::max(a, b)] = std::min(a, b);
+      --components;
+    }
+  }
+  return skeleton.NumberOfEdges() - n + components;
+}
+
+void CompleteSurfaceCorrespondence(const MeshTopology& topology, const std::vector<Vec3>& surfacePoints,
+  SkeletonGraph& skeleton)
+{
+  std::vector<int>& owner = skeleton.SurfaceToSkeleton;
+  owner.resize(surfacePoints.size(), -1);
+  if (skeleton.NumberOfPoints() == 0)
+  {
+    return;
+  }
+  std::vector<int> frontier;
+  for (size_t v = 0; v < owner.size(); ++v)
+  {
+    if (owner[v] >= 0)
+    {
+      frontier.push_back(static_cast<int>(v));
+    }
+  }
+  if (frontier.empty())
+  {
+    for (size_t v = 0; v < owner.size(); ++v)
+    {
+      double best = std::numeric_limits<double>::infinity();
+      for (int s = 0; s < skeleton.NumberOfPoints(); ++s)
+      {
+        double d = 0.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          d += (surfacePoints[v][c] - skeleton.Points[s][c]) * (surfacePoints[v][c] - skeleton.Points[s][c]);
+        }
+        if (d < best)
+        {
+          best = d;
+          owner[v] = s;
+        }
+      }
+    }
+    return;
+  }
+  // Level by level, so that a vertex reached at once from two owners takes the smaller one.
+  const CompressedRows& neighbors = topology.GetVertexNeighbors();
+  std::vector<int> next;
+  while (!frontier.empty())
+  {
+    next.clear();
+    std::vector<int> candidate;
+    for (int v : frontier)
+    {
+      for (const int* w = neighbors.RowBegin(v); w != neighbors.RowEnd(v); ++w)
+      {
+        if (owner[*w] < 0)
+        {
+          next.push_back(*w);
+        }
+      }
+    }
+    std::sort(next.begin(), next.end());
+    next.erase(std::unique(next.begin(), next.end()), next.end());
+    candidate.assign(next.size(), std::numeric_limits<int>::max());
+    for (size_t i = 0; i < next.size(); ++i)
+    {
+      for (const int* w = neighbors.RowBegin(next[i]); w != neighbors.RowEnd(next[i]); ++w)
+      {
+        if (owner[*w] >= 0)
+        {
+          candidate[i] = std::min(candidate[i], owner[*w]);
+        }
+      }
+    }
+    for (size_t i = 0; i < next.size(); ++i)
+    {
+      owner[next[i]] = candidate[i];
+    }
+    frontier.swap(next);
+  }
+}
+
+std::vector<double> SkeletonRadii(const SkeletonGraph& skeleton, const std::vector<Vec3>& surfacePoints)
+{
+  const int n = skeleton.NumberOfPoints();
+  std::vector<double> sum(n, 0.0);
+  std::vector<int> count(n, 0);
+  for (size_t v = 0; v < skeleton.SurfaceToSkeleton.size(); ++v)
+  {
+    const int s = skeleton.SurfaceToSkeleton[v];
+    if (s < 0)
+    {
+      continue;
+    }
+    double d = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      d += (surfacePoints[v][c] - skeleton.Points[s][c]) * (surfacePoints[v][c] - skeleton.Points[s][c]);
+    }
+    sum[s] += std::sqrt(d);
+    ++count[s];
+  }
+  std::vector<double> radius(n, 0.0);
+  std::vector<char> known(n, 0);
+  for (int s = 0; s < n; ++s)
+  {
+    if (count[s] > 0)
+    {
+      radius[s] = sum[s] / count[s];
+      known[s] = 1;
+    }
+  }
+  const CompressedRows adjacency = SkeletonAdjacency(skeleton);
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    std::vector<char> nowKnown = known;
+    for (int s = 0; s < n; ++s)
+    {
+      if (known[s])
+      {
+        continue;
+      }
+      double total = 0.0;
+      int m = 0;
+      for (const int* t = adjacency.RowBegin(s); t != adjacency.RowEnd(s); ++t)
+      {
+        if (known[*t])
+        {
+          total += radius[*t];
+          ++m;
+        }
+      }
+      if (m > 0)
+      {
+        radius[s] = total / m;
+        nowKnown[s] = 1;
+        changed = true;
+      }
+    }
+    known.swap(nowKnown);
+  }
+  return radius;
+}
+
+std::vector<int> TriangleSkeletonPoints(const TriangleMesh& mesh, const std::vector<int>& surfaceToSkeleton)
+{
+  std::vector<int> result(mesh.NumberOfTriangles(), -1);
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    const int a = surfaceToSkeleton[mesh.Triangles[t][0]];
+    const int b = surfaceToSkeleton[mesh.Triangles[t][1]];
+    const int c = surfaceToSkeleton[mesh.Triangles[t][2]];
+    result[t] = (a == b || a == c) ? a : (b == c ? b : std::min({ a, b, c }));
+  }
+  return result;
+}
+
+} // namespace polycubehex

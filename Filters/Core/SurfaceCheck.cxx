@@ -1,0 +1,367 @@
+#include "SurfaceCheck.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <tuple>
+
+namespace polycubehex
+{
+
+namespace
+{
+class UnionFind
+{
+public:
+  explicit UnionFind(int n)
+    : Parent(n)
+  {
+    std::iota(this->Parent.begin(), this->Parent.end(), 0);
+  }
+  int Find(int x)
+  {
+    while (this->Parent[x] != x)
+    {
+      this->Parent[x] = this->Parent[this->Parent[x]];
+      x = this->Parent[x];
+    }
+    return x;
+  }
+  void Join(int a, int b)
+  {
+    a = this->Find(a);
+    b = this->Find(b);
+    if (a != b)
+    {
+      this->Parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+
+private:
+  std::vector<int> Parent;
+};
+
+std::string Counted(int n, const char* singular, const char* plural)
+{
+  std::ostringstream s;
+  s << n << ' ' << (n == 1 ? singular : plural);
+  return s.str();
+}
+
+// Edge direction of edge (a,b) inside triangle t: +1 when t traverses a->b, -1 when b->a.
+int Direction(const Triangle& t, int a, int b)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    if (t[k] == a && t[(k + 1) % 3] == b)
+    {
+      return 1;
+    }
+    if (t[k] == b && t[(k + 1) % 3] == a)
+    {
+      return -1;
+    }
+  }
+  return 0;
+}
+} // namespace
+
+bool SurfaceDefects::IsValid() const
+{
+  return !this->Empty && this->NonTriangleCells == 0 && this->NonFinitePoints == 0 &&
+    this->DegenerateTriangles == 0 && this->BoundaryEdges == 0 && this->NonManifoldEdges == 0 &&
+    this->NonManifoldVertices == 0 && this->Components == 1 && this->InconsistentEdges == 0;
+}
+
+std::vector<std::string> SurfaceReport::Errors() const
+{
+  const SurfaceDefects& d = this->Defects;
+  std::vector<std::string> errors;
+  if (d.Empty)
+  {
+    errors.push_back("the input is empty (no points or no triangles); connect a closed triangle surface");
+  }
+  if (d.NonTriangleCells > 0)
+  {
+    errors.push_back(Counted(d.NonTriangleCells, "cell is", "cells are") +
+      " not a surface cell (vertex or line); keep only the polygons, e.g. with vtkExtractCellsByType");
+  }
+  if (d.NonFinitePoints > 0)
+  {
+    errors.push_back(Counted(d.NonFinitePoints, "point has", "points have") +
+      " a non-finite (NaN or infinite) coordinate; fix the source of the surface");
+  }
+  if (d.DegenerateTriangles > 0)
+  {
+    errors.push_back(Counted(d.DegenerateTriangles, "degenerate (zero-area) triangle", "degenerate (zero-area) triangles") +
+      "; remove them, e.g. with vtkCleanPolyData followed by a remesher");
+  }
+  if (d.BoundaryEdges > 0)
+  {
+    errors.push_back("the surface is open: " +
+      Counted(d.BoundaryEdges, "boundary edge", "boundary edges") +
+      "; close it, e.g. with vtkFillHolesFilter");
+  }
+  if (d.NonManifoldEdges > 0)
+  {
+    errors.push_back(Counted(d.NonManifoldEdges, "non-manifold edge (shared by more than two triangles)",
+                       "non-manifold edges (shared by more than two triangles)") +
+      "; locate them with vtkFeatureEdges (NonManifoldEdgesOn) and repair the surface");
+  }
+  if (d.NonManifoldVertices > 0)
+  {
+    errors.push_back(Counted(d.NonManifoldVertices, "non-manifold vertex (its triangles form several fans)",
+                       "non-manifold vertices (their triangles form several fans)") +
+      "; split or repair them before meshing");
+  }
+  if (d.Components > 1)
+  {
+    errors.push_back("the surface has " + std::to_string(d.Components) +
+      " connected components; keep one, e.g. with vtkPolyDataConnectivityFilter "
+      "(SetExtractionModeToLargestRegion)");
+  }
+  if (d.InconsistentEdges > 0)
+  {
+    errors.push_back("inconsistent orientation: " +
+      Counted(d.InconsistentEdges, "edge is", "edges are") +
+      " traversed in the same direction by both triangles; orient the surface, e.g. with "
+      "vtkPolyDataNormals (ConsistencyOn, AutoOrientNormalsOn)");
+  }
+  return errors;
+}
+
+std::vector<std::string> SurfaceReport::Warnings() const
+{
+  std::vector<std::string> warnings;
+  if (this->TriangulatedCells > 0)
+  {
+    warnings.push_back("triangulated " + Counted(this->TriangulatedCells, "polygon", "polygons or strips"));
+  }
+  if (this->MergedPoints > 0)
+  {
+    warnings.push_back("merged " + Counted(this->MergedPoints, "duplicate point", "duplicate points"));
+  }
+  if (this->UnusedPoints > 0)
+  {
+    warnings.push_back("dropped " + Counted(this->UnusedPoints, "point", "points") + " used by no triangle");
+  }
+  if (this->FlippedInward)
+  {
+    warnings.push_back("the surface was oriented inward (negative enclosed volume); flipped it outward");
+  }
+  return warnings;
+}
+
+bool PrepareSurface(const TriangleMesh& input, int nonTriangleCells, TriangleMesh& output,
+  std::vector<int>& sourcePoint, SurfaceReport& report)
+{
+  const int triangulated = report.TriangulatedCells;
+  report = SurfaceReport();
+  report.TriangulatedCells = triangulated;
+  SurfaceDefects& d = report.Defects;
+  d.NonTriangleCells = nonTriangleCells;
+  output = TriangleMesh();
+  sourcePoint.clear();
+
+  const int np = input.NumberOfPoints();
+  const int nt = input.NumberOfTriangles();
+  if (np == 0 || nt == 0)
+  {
+    d.Empty = true;
+    return false;
+  }
+
+  // Used points; their finiteness decides whether geometry can be trusted at all.
+  std::vector<char> used(np, 0);
+  for (const Triangle& t : input.Triangles)
+  {
+    for (int v : t)
+    {
+      if (v >= 0 && v < np)
+      {
+        used[v] = 1;
+      }
+    }
+  }
+  for (int i = 0; i < np; ++i)
+  {
+    const Vec3& p = input.Points[i];
+    if (used[i] && !(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])))
+    {
+      ++d.NonFinitePoints;
+    }
+  }
+
+  // Merge exact duplicates: lossless, deterministic (sorted by coordinates, then by index).
+  std::vector<int> order;
+  order.reserve(np);
+  for (int i = 0; i < np; ++i)
+  {
+    if (used[i])
+    {
+      order.push_back(i);
+    }
+    else
+    {
+      ++report.UnusedPoints;
+    }
+  }
+  if (d.NonFinitePoints == 0) // NaN breaks the ordering, and nothing is merged on such input anyway
+  {
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return std::tie(input.Points[a], a) < std::tie(input.Points[b], b);
+    });
+  }
+  std::vector<int> representative(np, -1);
+  for (size_t k = 0; k < order.size(); ++k)
+  {
+    const int i = order[k];
+    if (k > 0 && input.Points[order[k - 1]] == input.Points[i] && d.NonFinitePoints == 0)
+    {
+      representative[i] = representative[order[k - 1]];
+      ++report.MergedPoints;
+    }
+    else
+    {
+      representative[i] = i;
+    }
+  }
+  // New indices in the order of the input, so that a clean input keeps its numbering.
+  std::vector<int> newIndex(np, -1);
+  for (int i = 0; i < np; ++i)
+  {
+    if (used[i] && representative[i] == i)
+    {
+      newIndex[i] = static_cast<int>(sourcePoint.size());
+      sourcePoint.push_back(i);
+      output.Points.push_back(input.Points[i]);
+    }
+  }
+
+  report.BoundingBoxDiagonal = BoundingBoxDiagonal(output.Points);
+  const double diagonal = report.BoundingBoxDiagonal;
+  // Below this, an area is rounding noise of the coordinates, not geometry.
+  const double areaFloor = 1e-14 * diagonal * diagonal;
+
+  output.Triangles.reserve(nt);
+  std::vector<Triangle> valid;
+  for (const Triangle& t : input.Triangles)
+  {
+    Triangle r{ -1, -1, -1 };
+    bool inRange = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      inRange = inRange && t[k] >= 0 && t[k] < np;
+      r[k] = inRange ? newIndex[representative[t[k]]] : -1;
+    }
+    output.Triangles.push_back(r);
+  }
+  for (int t = 0; t < nt; ++t)
+  {
+    const Triangle& r = output.Triangles[t];
+    const bool repeated = r[0] < 0 || r[1] < 0 || r[2] < 0 || r[0] == r[1] || r[1] == r[2] || r[0] == r[2];
+    if (repeated || (d.NonFinitePoints == 0 && !(TriangleArea(output, t) > areaFloor)))
+    {
+      ++d.DegenerateTriangles;
+    }
+    if (!repeated)
+    {
+      valid.push_back(r);
+    }
+  }
+
+  // Topology on the triangles that have three distinct vertices.
+  TriangleMesh topologyMesh;
+  topologyMesh.Points = output.Points;
+  topologyMesh.Triangles = valid;
+  const MeshTopology topology(topologyMesh);
+  const CompressedRows& edgeTriangles = topology.GetEdgeTriangles();
+  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  {
+    const int uses = edgeTriangles.RowSize(e);
+    if (uses == 1)
+    {
+      ++d.BoundaryEdges;
+    }
+    else if (uses > 2)
+    {
+      ++d.NonManifoldEdges;
+    }
+    else
+    {
+      const auto& ab = topology.GetEdgeVertices()[e];
+      const int* t = edgeTriangles.RowBegin(e);
+      if (Direction(valid[t[0]], ab[0], ab[1]) == Direction(valid[t[1]], ab[0], ab[1]))
+      {
+        ++d.InconsistentEdges;
+      }
+    }
+  }
+
+  // A vertex is manifold when its triangles, joined through the edges at that vertex, form one fan.
+  const CompressedRows& vertexTriangles = topology.GetVertexTriangles();
+  for (int v = 0; v < topology.NumberOfPoints(); ++v)
+  {
+    const int* begin = vertexTriangles.RowBegin(v);
+    const int n = vertexTriangles.RowSize(v);
+    if (n < 2)
+    {
+      continue;
+    }
+    UnionFind fans(n);
+    for (int i = 0; i < n; ++i)
+    {
+      for (int j = i + 1; j < n; ++j)
+      {
+        // Two triangles at v share an edge at v when they share a second vertex.
+        const Triangle& a = valid[begin[i]];
+        const Triangle& b = valid[begin[j]];
+        int shared = 0;
+        for (int x : a)
+        {
+          shared += (x != v && (x == b[0] || x == b[1] || x == b[2])) ? 1 : 0;
+        }
+        if (shared > 0)
+        {
+          fans.Join(i, j);
+        }
+      }
+    }
+    int roots = 0;
+    for (int i = 0; i < n; ++i)
+    {
+      roots += fans.Find(i) == i ? 1 : 0;
+    }
+    if (roots > 1)
+    {
+      ++d.NonManifoldVertices;
+    }
+  }
+
+  UnionFind components(output.NumberOfPoints());
+  for (const Triangle& t : valid)
+  {
+    components.Join(t[0], t[1]);
+    components.Join(t[1], t[2]);
+  }
+  for (int i = 0; i < output.NumberOfPoints(); ++i)
+  {
+    d.Components += components.Find(i) == i ? 1 : 0;
+  }
+
+  // Inward orientation is only defined, and only fixable losslessly, on an otherwise valid closed surface.
+  report.SignedVolume = SignedVolume(output);
+  if (d.IsValid() && report.SignedVolume < 0.0)
+  {
+    for (Triangle& t : output.Triangles)
+    {
+      std::swap(t[1], t[2]);
+    }
+    report.FlippedInward = true;
+    report.SignedVolume = -report.SignedVolume;
+  }
+  return d.IsValid();
+}
+
+} // namespace polycubehex

@@ -1,0 +1,236 @@
+#include "TriangleMesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <tuple>
+#include <utility>
+
+namespace polycubehex
+{
+
+namespace
+{
+// Groups (row, value) pairs into sorted compressed rows.
+CompressedRows BuildRows(int numberOfRows, std::vector<std::pair<int, int>>& pairs, bool unique)
+{
+  std::sort(pairs.begin(), pairs.end());
+  if (unique)
+  {
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  }
+  CompressedRows rows;
+  rows.Offsets.assign(numberOfRows + 1, 0);
+  rows.Indices.reserve(pairs.size());
+  for (const auto& p : pairs)
+  {
+    ++rows.Offsets[p.first + 1];
+    rows.Indices.push_back(p.second);
+  }
+  for (int r = 0; r < numberOfRows; ++r)
+  {
+    rows.Offsets[r + 1] += rows.Offsets[r];
+  }
+  return rows;
+}
+} // namespace
+
+MeshTopology::MeshTopology(const TriangleMesh& mesh)
+  : NumPoints(mesh.NumberOfPoints())
+{
+  const int nt = mesh.NumberOfTriangles();
+
+  // (smaller vertex, larger vertex, triangle, local edge) sorted: equal edges become neighbours.
+  struct HalfEdge
+  {
+    int A, B, T, K;
+    bool operator<(const HalfEdge& o) const
+    {
+      return std::tie(A, B, T, K) < std::tie(o.A, o.B, o.T, o.K);
+    }
+  };
+  std::vector<HalfEdge> halfEdges;
+  halfEdges.reserve(3 * static_cast<size_t>(nt));
+  for (int t = 0; t < nt; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      int a = mesh.Triangles[t][(k + 1) % 3];
+      int b = mesh.Triangles[t][(k + 2) % 3];
+      halfEdges.push_back({ std::min(a, b), std::max(a, b), t, k });
+    }
+  }
+  std::sort(halfEdges.begin(), halfEdges.end());
+
+  this->TriangleEdgeIds.assign(nt, { -1, -1, -1 });
+  std::vector<std::pair<int, int>> edgeTriangle;
+  edgeTriangle.reserve(halfEdges.size());
+  for (size_t i = 0; i < halfEdges.size(); ++i)
+  {
+    const HalfEdge& h = halfEdges[i];
+    if (i == 0 || h.A != halfEdges[i - 1].A || h.B != halfEdges[i - 1].B)
+    {
+      this->EdgeVertices.push_back({ h.A, h.B });
+    }
+    const int e = this->NumberOfEdges() - 1;
+    this->TriangleEdgeIds[h.T][h.K] = e;
+    edgeTriangle.emplace_back(e, h.T);
+  }
+  this->EdgeTriangles = BuildRows(this->NumberOfEdges(), edgeTriangle, false);
+
+  std::vector<std::pair<int, int>> vertexTriangle;
+  vertexTriangle.reserve(3 * static_cast<size_t>(nt));
+  for (int t = 0; t < nt; ++t)
+  {
+    for (int v : mesh.Triangles[t])
+    {
+      vertexTriangle.emplace_back(v, t);
+    }
+  }
+  this->VertexTriangles = BuildRows(this->NumPoints, vertexTriangle, true);
+
+  std::vector<std::pair<int, int>> vertexVertex;
+  vertexVertex.reserve(2 * this->EdgeVertices.size());
+  for (const auto& e : this->EdgeVertices)
+  {
+    vertexVertex.emplace_back(e[0], e[1]);
+    vertexVertex.emplace_back(e[1], e[0]);
+  }
+  this->VertexNeighbors = BuildRows(this->NumPoints, vertexVertex, true);
+
+  std::vector<std::pair<int, int>> triangleTriangle;
+  triangleTriangle.reserve(3 * static_cast<size_t>(nt));
+  for (int e = 0; e < this->NumberOfEdges(); ++e)
+  {
+    for (const int* a = this->EdgeTriangles.RowBegin(e); a != this->EdgeTriangles.RowEnd(e); ++a)
+    {
+      for (const int* b = this->EdgeTriangles.RowBegin(e); b != this->EdgeTriangles.RowEnd(e); ++b)
+      {
+        if (*a != *b)
+        {
+          triangleTriangle.emplace_back(*a, *b);
+        }
+      }
+    }
+  }
+  this->TriangleEdgeNeighbors = BuildRows(nt, triangleTriangle, true);
+}
+
+CompressedRows RingNeighborhoods(const CompressedRows& adjacency, int omega)
+{
+  const int n = adjacency.NumberOfRows();
+  CompressedRows rings;
+  rings.Offsets.reserve(n + 1);
+  // A stamp per element avoids clearing a visited array for every row.
+  std::vector<int> stamp(n, -1);
+  std::vector<int> ring, next;
+  for (int r = 0; r < n; ++r)
+  {
+    ring.assign(1, r);
+    stamp[r] = r;
+    rings.Indices.push_back(r);
+    for (int k = 1; k <= omega && !ring.empty(); ++k)
+    {
+      next.clear();
+      for (int x : ring)
+      {
+        for (const int* y = adjacency.RowBegin(x); y != adjacency.RowEnd(x); ++y)
+        {
+          if (stamp[*y] != r)
+          {
+            stamp[*y] = r;
+            next.push_back(*y);
+          }
+        }
+      }
+      std::sort(next.begin(), next.end());
+      rings.Indices.insert(rings.Indices.end(), next.begin(), next.end());
+      ring.swap(next);
+    }
+    rings.Offsets.push_back(static_cast<int>(rings.Indices.size()));
+  }
+  return rings;
+}
+
+CompressedRows MeshTopology::VertexRings(int omega) const
+{
+  return RingNeighborhoods(this->VertexNeighbors, omega);
+}
+
+CompressedRows MeshTopology::TriangleRings(int omega) const
+{
+  // Triangles sharing at least one vertex.
+  const int nt = this->NumberOfTriangles();
+  std::vector<std::pair<int, int>> pairs;
+  for (int v = 0; v < this->NumPoints; ++v)
+  {
+    for (const int* a = this->VertexTriangles.RowBegin(v); a != this->VertexTriangles.RowEnd(v); ++a)
+    {
+      for (const int* b = this->VertexTriangles.RowBegin(v); b != this->VertexTriangles.RowEnd(v); ++b)
+      {
+        if (*a != *b)
+        {
+          pairs.emplace_back(*a, *b);
+        }
+      }
+    }
+  }
+  CompressedRows vertexSharing = BuildRows(nt, pairs, true);
+  return RingNeighborhoods(vertexSharing, omega);
+}
+
+double BoundingBoxDiagonal(const std::vector<Vec3>& points)
+{
+  if (points.empty())
+  {
+    return 0.0;
+  }
+  Vec3 lo = points[0], hi = points[0];
+  for (const Vec3& p : points)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      lo[c] = std::min(lo[c], p[c]);
+      hi[c] = std::max(hi[c], p[c]);
+    }
+  }
+  return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+    (hi[2] - lo[2]) * (hi[2] - lo[2]));
+}
+
+double TriangleArea(const TriangleMesh& mesh, int t)
+{
+  const Vec3& a = mesh.Points[mesh.Triangles[t][0]];
+  const Vec3& b = mesh.Points[mesh.Triangles[t][1]];
+  const Vec3& c = mesh.Points[mesh.Triangles[t][2]];
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+    u[0] * v[1] - u[1] * v[0] };
+  return 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+}
+
+double SignedVolume(const TriangleMesh& mesh)
+{
+  // Relative to the first point, so that far-from-origin models keep their precision.
+  if (mesh.Points.empty())
+  {
+    return 0.0;
+  }
+  const Vec3& o = mesh.Points[0];
+  double volume = 0.0;
+  for (const Triangle& t : mesh.Triangles)
+  {
+    const Vec3& a = mesh.Points[t[0]];
+    const Vec3& b = mesh.Points[t[1]];
+    const Vec3& c = mesh.Points[t[2]];
+    const double u[3] = { a[0] - o[0], a[1] - o[1], a[2] - o[2] };
+    const double v[3] = { b[0] - o[0], b[1] - o[1], b[2] - o[2] };
+    const double w[3] = { c[0] - o[0], c[1] - o[1], c[2] - o[2] };
+    volume += u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+      u[2] * (v[0] * w[1] - v[1] * w[0]);
+  }
+  return volume / 6.0;
+}
+
+} // namespace polycubehex

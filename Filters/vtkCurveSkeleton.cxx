@@ -1,0 +1,164 @@
+#include "vtkCurveSkeleton.h"
+
+#include "MeanCurvatureSkeleton.h"
+#include "SkeletonFrames.h"
+#include "vtkPolycubeHexSurface.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <exception>
+
+vtkStandardNewMacro(vtkCurveSkeleton);
+
+namespace
+{
+template <class ArrayT, class Values>
+void AddArray(vtkDataSetAttributes* attributes, const char* name, const Values& values)
+{
+  vtkNew<ArrayT> array;
+  array->SetName(name);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  for (size_t i = 0; i < values.size(); ++i)
+  {
+    array->SetValue(static_cast<vtkIdType>(i), values[i]);
+  }
+  attributes->AddArray(array);
+}
+
+void AddVectors(vtkPointData* attributes, const char* name, const std::vector<polycubehex::Vec3>& values)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(3);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  for (size_t i = 0; i < values.size(); ++i)
+  {
+    array->SetTypedTuple(static_cast<vtkIdType>(i), values[i].data());
+  }
+  attributes->AddArray(array);
+}
+
+void AddFieldValue(vtkFieldData* field, const char* name, int value)
+{
+  vtkNew<vtkIntArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  field->AddArray(array);
+}
+} // namespace
+
+vtkCurveSkeleton::vtkCurveSkeleton()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+int vtkCurveSkeleton::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* skeletonOutput = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* surfaceOutput = vtkPolyData::GetData(outputVector, 1);
+
+  polycubehex::CheckedSurface surface;
+  if (!polycubehex::ExtractCheckedSurface(this, input, surface))
+  {
+    return 0;
+  }
+
+  polycubehex::MeanCurvatureSkeletonParameters parameters;
+  parameters.QualitySpeedTradeoff = this->QualitySpeedTradeoff;
+  parameters.MediallyCenteredSpeedTradeoff = this->MediallyCenteredSpeedTradeoff;
+  parameters.MediallyCentered = this->MediallyCentered;
+  parameters.AreaVariationFactor = this->AreaVariationFactor;
+  parameters.MaxIterations = this->MaxIterations;
+  parameters.MaxTriangleAngle = this->MaxTriangleAngle;
+  parameters.MinEdgeLength = this->MinEdgeLength;
+
+  polycubehex::MeanCurvatureSkeletonResult result;
+  polycubehex::SkeletonFrames frames;
+  std::vector<double> radii;
+  try
+  {
+    result = polycubehex::ComputeMeanCurvatureSkeleton(
+      surface.Mesh, parameters, [this](double f) { this->UpdateProgress(0.9 * f); });
+    const polycubehex::MeshTopology topology(surface.Mesh);
+    polycubehex::CompleteSurfaceCorrespondence(topology, surface.Mesh.Points, result.Graph);
+    radii = polycubehex::SkeletonRadii(result.Graph, surface.Mesh.Points);
+    frames = polycubehex::ComputeSkeletonFrames(result.Graph, this->TangentSmoothing);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Skeletonization failed: " << e.what());
+    return 0;
+  }
+  const polycubehex::SkeletonGraph& graph = result.Graph;
+  if (graph.NumberOfPoints() == 0)
+  {
+    vtkErrorMacro("Skeletonization produced no skeleton point.");
+    return 0;
+  }
+  if (!result.Converged)
+  {
+    vtkWarningMacro("The contraction stopped at MaxIterations (" << this->MaxIterations
+                                                                  << ") before the area converged.");
+  }
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(graph.NumberOfPoints());
+  for (int i = 0; i < graph.NumberOfPoints(); ++i)
+  {
+    points->SetPoint(i, graph.Points[i].data());
+  }
+  vtkNew<vtkCellArray> lines;
+  lines->AllocateExact(graph.NumberOfEdges(), 2 * graph.NumberOfEdges());
+  for (const auto& e : graph.Edges)
+  {
+    const vtkIdType ids[2] = { e[0], e[1] };
+    lines->InsertNextCell(2, ids);
+  }
+  skeletonOutput->SetPoints(points);
+  skeletonOutput->SetLines(lines);
+  vtkPointData* pd = skeletonOutput->GetPointData();
+  AddArray<vtkDoubleArray>(pd, "Radius", radii);
+  AddArray<vtkIntArray>(pd, "Degree", polycubehex::SkeletonDegrees(graph));
+  AddVectors(pd, "Tangent", frames.Tangent);
+  AddVectors(pd, "FrameU", frames.U);
+  AddVectors(pd, "FrameV", frames.V);
+  pd->SetActiveScalars("Radius");
+  pd->SetActiveVectors("Tangent");
+  AddFieldValue(skeletonOutput->GetFieldData(), "NumberOfCycles", polycubehex::SkeletonCycleCount(graph));
+  AddFieldValue(skeletonOutput->GetFieldData(), "NumberOfIterations", result.Iterations);
+  AddFieldValue(skeletonOutput->GetFieldData(), "Converged", result.Converged ? 1 : 0);
+
+  polycubehex::BuildSurfaceOutput(input, surface, surfaceOutput);
+  AddArray<vtkIntArray>(surfaceOutput->GetPointData(), "SkeletonPointId", graph.SurfaceToSkeleton);
+  AddArray<vtkIntArray>(surfaceOutput->GetCellData(), "SkeletonPointId",
+    polycubehex::TriangleSkeletonPoints(surface.Mesh, graph.SurfaceToSkeleton));
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkCurveSkeleton::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "QualitySpeedTradeoff: " << this->QualitySpeedTradeoff << "\n";
+  os << indent << "MediallyCenteredSpeedTradeoff: " << this->MediallyCenteredSpeedTradeoff << "\n";
+  os << indent << "MediallyCentered: " << (this->MediallyCentered ? "On" : "Off") << "\n";
+  os << indent << "AreaVariationFactor: " << this->AreaVariationFactor << "\n";
+  os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  os << indent << "MaxTriangleAngle: " << this->MaxTriangleAngle << "\n";
+  os << indent << "MinEdgeLength: " << this->MinEdgeLength << "\n";
+  os << indent << "TangentSmoothing: " << this->TangentSmoothing << "\n";
+}

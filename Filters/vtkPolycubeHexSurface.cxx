@@ -1,0 +1,132 @@
+#include "vtkPolycubeHexSurface.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkTriangleFilter.h>
+
+#include <sstream>
+
+namespace polycubehex
+{
+
+bool ExtractCheckedSurface(vtkAlgorithm* self, vtkPolyData* input, CheckedSurface& surface)
+{
+  surface = CheckedSurface();
+  const vtkIdType nonSurfaceCells = input ? input->GetNumberOfVerts() + input->GetNumberOfLines() : 0;
+
+  // Polygons with fewer than three points cannot be triangulated: they are degenerate triangles.
+  vtkIdType shortPolygons = 0, polygonsToSplit = input ? input->GetNumberOfStrips() : 0;
+  vtkNew<vtkPolyData> surfaceCells;
+  if (input && input->GetPolys())
+  {
+    vtkNew<vtkIdList> ids;
+    vtkCellArray* polys = input->GetPolys();
+    for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
+    {
+      polys->GetCellAtId(c, ids);
+      shortPolygons += ids->GetNumberOfIds() < 3 ? 1 : 0;
+      polygonsToSplit += ids->GetNumberOfIds() > 3 ? 1 : 0;
+    }
+    surfaceCells->SetPoints(input->GetPoints());
+    surfaceCells->SetPolys(input->GetPolys());
+    surfaceCells->SetStrips(input->GetStrips());
+    surfaceCells->GetPointData()->PassData(input->GetPointData());
+    // Cell data of polygons and strips only: vertices and lines come first in a vtkPolyData's cell order.
+    surfaceCells->GetCellData()->CopyAllocate(input->GetCellData(), input->GetNumberOfPolys() + input->GetNumberOfStrips());
+    const vtkIdType first = nonSurfaceCells;
+    for (vtkIdType c = 0; c < input->GetNumberOfPolys() + input->GetNumberOfStrips(); ++c)
+    {
+      surfaceCells->GetCellData()->CopyData(input->GetCellData(), first + c, c);
+    }
+  }
+  vtkNew<vtkTriangleFilter> triangulate;
+  triangulate->SetInputData(surfaceCells);
+  triangulate->PassVertsOff();
+  triangulate->PassLinesOff();
+  triangulate->Update();
+  surface.Cells = triangulate->GetOutput();
+
+  TriangleMesh raw;
+  if (vtkPoints* points = surface.Cells->GetPoints())
+  {
+    raw.Points.resize(points->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+    {
+      points->GetPoint(i, raw.Points[i].data());
+    }
+  }
+  vtkCellArray* triangles = surface.Cells->GetPolys();
+  raw.Triangles.reserve(triangles->GetNumberOfCells());
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < triangles->GetNumberOfCells(); ++c)
+  {
+    triangles->GetCellAtId(c, ids);
+    raw.Triangles.push_back({ static_cast<int>(ids->GetId(0)), static_cast<int>(ids->GetId(1)),
+      static_cast<int>(ids->GetId(2)) });
+  }
+
+  surface.Report.TriangulatedCells = static_cast<int>(polygonsToSplit);
+  bool valid = PrepareSurface(raw, static_cast<int>(nonSurfaceCells), surface.Mesh, surface.SourcePoint, surface.Report);
+  if (shortPolygons > 0)
+  {
+    surface.Report.Defects.DegenerateTriangles += static_cast<int>(shortPolygons);
+    surface.Report.Defects.Empty = false;
+    valid = false;
+  }
+  if (!valid)
+  {
+    std::ostringstream message;
+    message << "The input is not a closed, manifold, single-component triangle surface:";
+    for (const std::string& e : surface.Report.Errors())
+    {
+      message << "\n  - " << e;
+    }
+    vtkErrorWithObjectMacro(self, << message.str());
+    return false;
+  }
+  for (const std::string& w : surface.Report.Warnings())
+  {
+    vtkWarningWithObjectMacro(self, << "Repaired the input without loss: " << w << ".");
+  }
+  return true;
+}
+
+void BuildSurfaceOutput(vtkPolyData* input, const CheckedSurface& surface, vtkPolyData* output)
+{
+  const TriangleMesh& mesh = surface.Mesh;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(mesh.NumberOfPoints());
+  for (int i = 0; i < mesh.NumberOfPoints(); ++i)
+  {
+    points->SetPoint(i, mesh.Points[i].data());
+  }
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(mesh.NumberOfTriangles(), 3 * mesh.NumberOfTriangles());
+  for (const Triangle& t : mesh.Triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  output->Initialize();
+  output->SetPoints(points);
+  output->SetPolys(polys);
+
+  vtkPointData* inPD = surface.Cells->GetPointData();
+  output->GetPointData()->CopyAllocate(inPD, mesh.NumberOfPoints());
+  for (int i = 0; i < mesh.NumberOfPoints(); ++i)
+  {
+    output->GetPointData()->CopyData(inPD, surface.SourcePoint[i], i);
+  }
+  output->GetCellData()->PassData(surface.Cells->GetCellData());
+  output->GetFieldData()->PassData(input->GetFieldData());
+}
+
+} // namespace polycubehex

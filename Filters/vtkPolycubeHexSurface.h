@@ -1,0 +1,46 @@
+/**
+ * @file vtkPolycubeHexSurface.h
+ * @brief The VTK side of the shared input check: vtkPolyData to a checked TriangleMesh and back.
+ *
+ * Every PolycubeHex filter calls ExtractCheckedSurface first. Lossless repairs (triangulating polygons and
+ * strips, merging duplicate points, dropping unused points, orienting outward) are applied and reported with
+ * vtkWarningMacro; every other defect is reported with vtkErrorMacro, naming the problem, its count and a VTK
+ * filter that would fix it, and the filter must then return 0 with an empty output.
+ */
+#ifndef vtkPolycubeHexSurface_h
+#define vtkPolycubeHexSurface_h
+
+#include "SurfaceCheck.h"
+#include "TriangleMesh.h"
+
+#include <vtkSmartPointer.h>
+
+#include <vector>
+
+class vtkAlgorithm;
+class vtkPolyData;
+
+namespace polycubehex
+{
+
+/// A checked surface together with what is needed to carry the input's arrays over to outputs.
+struct CheckedSurface
+{
+  TriangleMesh Mesh;
+  std::vector<int> SourcePoint;        ///< input point of each mesh point
+  vtkSmartPointer<vtkPolyData> Cells;  ///< the input's triangles (after triangulation), for cell data
+  SurfaceReport Report;
+};
+
+/**
+ * Converts and checks `input`. On failure reports every defect through `self`'s error macro and
+ * returns false; on success warns about the lossless repairs that were applied.
+ */
+bool ExtractCheckedSurface(vtkAlgorithm* self, vtkPolyData* input, CheckedSurface& surface);
+
+/// Writes the checked surface into `output` with the input's point data (through SourcePoint) and cell data.
+void BuildSurfaceOutput(vtkPolyData* input, const CheckedSurface& surface, vtkPolyData* output);
+
+} // namespace polycubehex
+
+#endif
