@@ -27,7 +27,16 @@ add_subdirectory(Filters/Core)
 
 if(POLYCUBEHEX_BUILD_PARAVIEW_PLUGIN)
   include(cmake/PolycubeHexFindParaView.cmake)
-  add_subdirectory(ParaViewPlugin)
+  paraview_plugin_scan(
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewPlugin/paraview.plugin"
+    PROVIDES_PLUGINS polycubehex_plugins
+    ENABLE_BY_DEFAULT ON)
+  paraview_plugin_build(
+    PLUGINS ${polycubehex_plugins}
+    RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "paraview-5.11/plugins")
+  set(POLYCUBEHEX_PLUGIN_DIR "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/PolycubeHex")
   if(BUILD_TESTING)
     add_subdirectory(Testing/ParaView)
   endif()
