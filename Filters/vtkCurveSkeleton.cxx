@@ -94,7 +94,19 @@ int vtkCurveSkeleton::RequestData(
       surface.Mesh, parameters, [this](double f) { this->UpdateProgress(0.9 * f); });
     const polycubehex::MeshTopology topology(surface.Mesh);
     polycubehex::CompleteSurfaceCorrespondence(topology, surface.Mesh.Points, result.Graph);
-    radii = polycubehex::SkeletonRadii(result.Graph, surface.Mesh.Points);
+    auto refine = [&]() {
+      if (this->RefineCorrespondence)
+      {
+        polycubehex::RefineSurfaceCorrespondence(surface.Mesh.Points, result.Graph);
+      }
+      radii = polycubehex::SkeletonRadii(result.Graph, surface.Mesh.Points);
+    };
+    refine();
+    if (this->PruneFactor > 0.0 &&
+      polycubehex::PruneShortBranches(result.Graph, radii, this->PruneFactor) > 0)
+    {
+      refine();
+    }
     frames = polycubehex::ComputeSkeletonFrames(result.Graph, this->TangentSmoothing);
   }
   catch (const std::exception& e)
@@ -160,5 +172,7 @@ void vtkCurveSkeleton::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
   os << indent << "MaxTriangleAngle: " << this->MaxTriangleAngle << "\n";
   os << indent << "MinEdgeLength: " << this->MinEdgeLength << "\n";
+  os << indent << "PruneFactor: " << this->PruneFactor << "\n";
+  os << indent << "RefineCorrespondence: " << (this->RefineCorrespondence ? "On" : "Off") << "\n";
   os << indent << "TangentSmoothing: " << this->TangentSmoothing << "\n";
 }

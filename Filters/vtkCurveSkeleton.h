@@ -14,7 +14,9 @@
  * `NumberOfIterations`, `Converged`.
  * Output port 1, "Surface": the input surface with point data `SkeletonPointId` for every vertex (vertices
  * CGAL leaves unassigned take the point of their nearest assigned neighbour along the surface) and cell
- * data `SkeletonPointId` (the point at least two of the triangle's vertices belong to).
+ * data `SkeletonPointId` (the point at least two of the triangle's vertices belong to). With
+ * RefineCorrespondence (default), each vertex's point is then moved along the skeleton to the nearest point
+ * of the branch CGAL assigned it to.
  *
  * Preconditions: a closed, edge- and vertex-manifold, single-component triangle surface with finite
  * coordinates and no zero-area triangle. Polygons are triangulated, duplicate points merged and an inward
@@ -95,6 +97,27 @@ public:
 
   ///@{
   /**
+   * Terminal branches shorter than PruneFactor times the radius at their junction are removed (twigs that
+   * CGAL's contraction leaves at rounded ends and on irregular meshes), shortest first; 0 keeps CGAL's graph
+   * as it is. Default 1.5.
+   */
+  vtkSetClampMacro(PruneFactor, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(PruneFactor, double);
+  ///@}
+
+  ///@{
+  /**
+   * Whether each surface vertex's skeleton point, as CGAL's contraction leaves it, is moved along the
+   * skeleton to the nearest point of the same branch. CGAL's vertices drift along the skeleton while they
+   * contract (most on irregular meshes), so its raw correspondence can be far from the vertex. Default on.
+   */
+  vtkSetMacro(RefineCorrespondence, bool);
+  vtkGetMacro(RefineCorrespondence, bool);
+  vtkBooleanMacro(RefineCorrespondence, bool);
+  ///@}
+
+  ///@{
+  /**
    * Number of skeleton edges on each side of a point whose directions are averaged into its tangent.
    * Default 2.
    */
@@ -115,6 +138,8 @@ protected:
   int MaxIterations = 500;
   double MaxTriangleAngle = 110.0;
   double MinEdgeLength = 0.002;
+  double PruneFactor = 1.5;
+  bool RefineCorrespondence = true;
   int TangentSmoothing = 2;
 
 private:

@@ -2,21 +2,66 @@
 
 #include <CGAL/Mean_curvature_flow_skeletonization.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polyhedron_3.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/extract_mean_curvature_flow_skeleton.h>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <utility>
+
+namespace polycubehex
+{
+namespace detail
+{
+using Kernel = CGAL::Simple_cartesian<double>;
+using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Skeletonization = CGAL::Mean_curvature_flow_skeletonization<SurfaceMesh>;
+using MesoEdge = boost::graph_traits<Skeletonization::Meso_skeleton>::edge_descriptor;
+}
+}
+
+/**
+ * Determinism. CGAL collapses short edges in the order of a std::set<edge_descriptor>, and the meso-skeleton's
+ * edge descriptors compare by halfedge address: the skeleton then changed from run to run (and between two
+ * runs in one process). Ordering edges by halfedge id instead makes the collapse order, and so the skeleton,
+ * reproducible. The ids must be unique and must not change while an edge sits in the set: CGAL numbers
+ * halfedges in list order before splitting faces, but the split adds halfedges without ids, so
+ * ComputeMeanCurvatureSkeleton renumbers them (in list order, as CGAL does) before every contraction step;
+ * collapses only remove halfedges. Only the meso-skeleton type of a Surface_mesh input is affected: the
+ * benchmark's bare CGAL call uses a Polyhedron_3 and keeps CGAL's own order.
+ */
+template <>
+struct std::less<polycubehex::detail::MesoEdge>
+{
+  bool operator()(const polycubehex::detail::MesoEdge& a, const polycubehex::detail::MesoEdge& b) const
+  {
+    if (a == b)
+    {
+      return false;
+    }
+    return Key(a) < Key(b);
+  }
+
+private:
+  static std::size_t Key(const polycubehex::detail::MesoEdge& e)
+  {
+    const auto h = e.halfedge();
+    return std::min(h->id(), h->opposite()->id());
+  }
+};
 
 namespace polycubehex
 {
 
 namespace
 {
-using Kernel = CGAL::Simple_cartesian<double>;
-using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using Skeletonization = CGAL::Mean_curvature_flow_skeletonization<SurfaceMesh>;
+using detail::Kernel;
+using detail::SurfaceMesh;
+using detail::Skeletonization;
 using CGALSkeleton = Skeletonization::Skeleton;
 
 SurfaceMesh ToSurfaceMesh(const TriangleMesh& mesh)
@@ -78,11 +123,17 @@ MeanCurvatureSkeletonResult ComputeMeanCurvatureSkeleton(const TriangleMesh& mes
   const double delta = parameters.AreaVariationFactor;
   double lastArea = 0.0;
   double done = 0.0;
+  auto& meso = const_cast<Skeletonization::Meso_skeleton&>(skeletonization.meso_skeleton());
   while (true)
   {
+    std::size_t id = 0;
+    for (auto h = meso.halfedges_begin(); h != meso.halfedges_end(); ++h)
+    {
+      h->id() = id++;
+    }
     skeletonization.contract();
     ++result.Iterations;
-    const double area = CGAL::Polygon_mesh_processing::area(skeletonization.meso_skeleton());
+    const double area = CGAL::Polygon_mesh_processing::area(meso);
     const double areaRatio = std::fabs(lastArea - area) / originalArea;
     if (areaRatio < delta)
     {
@@ -111,10 +162,36 @@ MeanCurvatureSkeletonResult ComputeMeanCurvatureSkeleton(const TriangleMesh& mes
 
 SkeletonGraph ExtractMeanCurvatureSkeletonWithCGALDefaults(const TriangleMesh& mesh)
 {
-  const SurfaceMesh surface = ToSurfaceMesh(mesh);
-  CGALSkeleton skeleton;
-  CGAL::extract_mean_curvature_flow_skeleton(surface, skeleton);
-  return ToSkeletonGraph(skeleton, mesh.NumberOfPoints());
+  // CGAL's own example: a Polyhedron_3 built from the arrays, then the one-call API.
+  using Polyhedron = CGAL::Polyhedron_3<Kernel>;
+  using PolyhedronSkeleton = CGAL::Mean_curvature_flow_skeletonization<Polyhedron>::Skeleton;
+  Polyhedron polyhedron;
+  std::vector<Kernel::Point_3> points;
+  points.reserve(mesh.Points.size());
+  for (const Vec3& p : mesh.Points)
+  {
+    points.emplace_back(p[0], p[1], p[2]);
+  }
+  std::vector<std::vector<std::size_t>> faces;
+  faces.reserve(mesh.Triangles.size());
+  for (const Triangle& t : mesh.Triangles)
+  {
+    faces.push_back({ std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2]) });
+  }
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, faces, polyhedron);
+  PolyhedronSkeleton skeleton;
+  CGAL::extract_mean_curvature_flow_skeleton(polyhedron, skeleton);
+  SkeletonGraph graph;
+  for (auto v : CGAL::make_range(vertices(skeleton)))
+  {
+    const auto& p = skeleton[v].point;
+    graph.Points.push_back({ p.x(), p.y(), p.z() });
+  }
+  for (auto e : CGAL::make_range(edges(skeleton)))
+  {
+    graph.Edges.push_back({ static_cast<int>(source(e, skeleton)), static_cast<int>(target(e, skeleton)) });
+  }
+  return graph;
 }
 
 } // namespace polycubehex

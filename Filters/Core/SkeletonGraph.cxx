@@ -144,6 +144,46 @@ void CompleteSurfaceCorrespondence(const MeshTopology& topology, const std::vect
   }
 }
 
+void RefineSurfaceCorrespondence(const std::vector<Vec3>& surfacePoints, SkeletonGraph& skeleton)
+{
+  const CompressedRows adjacency = SkeletonAdjacency(skeleton);
+  auto distance2 = [&](size_t v, int s) {
+    double d = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      d += (surfacePoints[v][c] - skeleton.Points[s][c]) * (surfacePoints[v][c] - skeleton.Points[s][c]);
+    }
+    return d;
+  };
+  for (size_t v = 0; v < skeleton.SurfaceToSkeleton.size(); ++v)
+  {
+    int s = skeleton.SurfaceToSkeleton[v];
+    if (s < 0)
+    {
+      continue;
+    }
+    double best = distance2(v, s);
+    // Strict decrease: terminates, and ties keep the current point (deterministic).
+    for (bool moved = true; moved;)
+    {
+      moved = false;
+      int next = s;
+      for (const int* t = adjacency.RowBegin(s); t != adjacency.RowEnd(s); ++t)
+      {
+        const double d = distance2(v, *t);
+        if (d < best)
+        {
+          best = d;
+          next = *t;
+          moved = true;
+        }
+      }
+      s = next;
+    }
+    skeleton.SurfaceToSkeleton[v] = s;
+  }
+}
+
 std::vector<double> SkeletonRadii(const SkeletonGraph& skeleton, const std::vector<Vec3>& surfacePoints)
 {
   const int n = skeleton.NumberOfPoints();
@@ -205,6 +245,115 @@ std::vector<double> SkeletonRadii(const SkeletonGraph& skeleton, const std::vect
     known.swap(nowKnown);
   }
   return radius;
+}
+
+int PruneShortBranches(SkeletonGraph& skeleton, const std::vector<double>& radius, double factor)
+{
+  const int n = skeleton.NumberOfPoints();
+  std::vector<char> removed(n, 0);
+  std::vector<int> moveTo(n, -1);
+  std::vector<std::array<int, 2>> edges = skeleton.Edges;
+  int pruned = 0;
+  while (true)
+  {
+    SkeletonGraph current;
+    current.Points = skeleton.Points;
+    current.Edges = edges;
+    const std::vector<int> degree = SkeletonDegrees(current);
+    const CompressedRows adjacency = SkeletonAdjacency(current);
+    // The shortest spur relative to its junction's radius.
+    double bestRatio = factor;
+    std::vector<int> bestChain;
+    for (int s = 0; s < n; ++s)
+    {
+      if (removed[s] || degree[s] != 1)
+      {
+        continue;
+      }
+      std::vector<int> chain{ s };
+      int previous = -1, p = s;
+      double length = 0.0;
+      while (degree[p] <= 2)
+      {
+        const int* nb = adjacency.RowBegin(p);
+        const int next = (degree[p] == 1 || nb[0] != previous) ? nb[0] : nb[1];
+        if (next == previous)
+        {
+          break;
+        }
+        double d = 0.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          d += (skeleton.Points[next][c] - skeleton.Points[p][c]) * (skeleton.Points[next][c] - skeleton.Points[p][c]);
+        }
+        length += std::sqrt(d);
+        previous = p;
+        p = next;
+        chain.push_back(p);
+        if (degree[p] == 1)
+        {
+          break;
+        }
+      }
+      if (degree[p] < 3)
+      {
+        continue; // the whole component is a path: nothing to prune
+      }
+      const double ratio = radius[p] > 0.0 ? length / radius[p] : std::numeric_limits<double>::infinity();
+      if (ratio < bestRatio)
+      {
+        bestRatio = ratio;
+        bestChain = chain;
+      }
+    }
+    if (bestChain.empty())
+    {
+      break;
+    }
+    const int junction = bestChain.back();
+    for (size_t i = 0; i + 1 < bestChain.size(); ++i)
+    {
+      removed[bestChain[i]] = 1;
+      moveTo[bestChain[i]] = junction;
+    }
+    edges.erase(std::remove_if(edges.begin(), edges.end(),
+                  [&](const std::array<int, 2>& e) { return removed[e[0]] || removed[e[1]]; }),
+      edges.end());
+    ++pruned;
+  }
+  if (pruned == 0)
+  {
+    return 0;
+  }
+  // A removed point's vertices go to its junction, which may itself have been removed later.
+  auto finalPoint = [&](int s) {
+    while (s >= 0 && removed[s])
+    {
+      s = moveTo[s];
+    }
+    return s;
+  };
+  std::vector<int> newIndex(n, -1);
+  SkeletonGraph result;
+  for (int s = 0; s < n; ++s)
+  {
+    if (!removed[s])
+    {
+      newIndex[s] = result.NumberOfPoints();
+      result.Points.push_back(skeleton.Points[s]);
+    }
+  }
+  for (const auto& e : edges)
+  {
+    result.Edges.push_back({ newIndex[e[0]], newIndex[e[1]] });
+  }
+  result.SurfaceToSkeleton = skeleton.SurfaceToSkeleton;
+  for (int& s : result.SurfaceToSkeleton)
+  {
+    s = s >= 0 ? newIndex[finalPoint(s)] : -1;
+  }
+  skeleton = std::move(result);
+  return pruned;
 }
 
 std::vector<int> TriangleSkeletonPoints(const TriangleMesh& mesh, const std::vector<int>& surfaceToSkeleton)

@@ -43,10 +43,28 @@ void CompleteSurfaceCorrespondence(const MeshTopology& topology, const std::vect
   SkeletonGraph& skeleton);
 
 /**
+ * Moves each surface vertex's skeleton point along the skeleton graph to a neighbour that is closer to the
+ * vertex, until none is: a descent to the nearest point of the branch CGAL chose. CGAL's correspondence
+ * follows vertices through the contraction, in which they also drift along the skeleton (by up to a third of
+ * a capsule's length on irregular meshes); the descent keeps CGAL's branch and removes the drift.
+ */
+void RefineSurfaceCorrespondence(const std::vector<Vec3>& surfacePoints, SkeletonGraph& skeleton);
+
+/**
  * Radius of each skeleton point: the mean distance to the surface vertices assigned to it. Points with no
  * vertex take the mean radius of their graph neighbours that have one (repeated until all are set).
  */
 std::vector<double> SkeletonRadii(const SkeletonGraph& skeleton, const std::vector<Vec3>& surfacePoints);
+
+/**
+ * Removes spurs: terminal chains (from an end point to a junction) shorter than `factor` times the radius at
+ * their junction, shortest relative length first, one at a time (so that of two short twigs at the end of a
+ * tube only one goes and the other becomes the tube's end). Surface vertices of a removed point move to the
+ * junction. Points are renumbered compactly, in their old order. CGAL's skeleton of a rounded end or of an
+ * irregular mesh often has such twigs; they are not parts of the shape.
+ * @return the number of chains removed.
+ */
+int PruneShortBranches(SkeletonGraph& skeleton, const std::vector<double>& radius, double factor);
 
 /// Skeleton point of each triangle: the point at least two of its vertices belong to, else the smallest of the three.
 std::vector<int> TriangleSkeletonPoints(const TriangleMesh& mesh, const std::vector<int>& surfaceToSkeleton);
