@@ -1,1 +1,3 @@
-
+add_subdirectory(Core)
+add_subdirectory(Cxx)
+add_subdirectory(Python)

@@ -1,0 +1,24 @@
+# Filter tests against the system VTK: each program is one ctest test.
+set(data_dir "${POLYCUBEHEX_DATA_DIR}")
+set(baseline_dir "${PROJECT_SOURCE_DIR}/Testing/Baseline")
+set(temporary_dir "${CMAKE_BINARY_DIR}/Testing/Temporary")
+file(MAKE_DIRECTORY "${temporary_dir}")
+
+function(polycubehex_filter_test name)
+  cmake_parse_arguments(arg "" "" "ARGS" ${ARGN})
+  add_executable(${name} ${name}.cxx)
+  target_link_libraries(${name} PRIVATE PolycubeHex::Filters
+    VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
+    VTK::IOXML VTK::IOGeometry VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
+    VTK::TestingRendering)
+  vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  add_test(NAME Filters.${name} COMMAND ${name} ${arg_ARGS})
+  set_tests_properties(Filters.${name} PROPERTIES SKIP_RETURN_CODE 125)
+endfunction()
+
+polycubehex_filter_test(TestCurveSkeleton ARGS "${data_dir}")
+polycubehex_filter_test(TestCurveSkeletonBadInput)
+polycubehex_filter_test(TestCurveSkeletonSharedData ARGS "${POLYCUBEHEX_SHARED_DATA_DIR}")
+polycubehex_filter_test(TestCurveSkeletonImage
+  ARGS "${data_dir}" -V "${baseline_dir}/TestCurveSkeletonImage.png" -T "${temporary_dir}")
+set_tests_properties(Filters.TestCurveSkeletonImage PROPERTIES LABELS rendering)
