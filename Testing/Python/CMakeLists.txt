@@ -1,1 +1,7 @@
-
+# Python tests, with Debian's interpreter (the one that has VTK) on the build tree's package.
+foreach(test IN ITEMS TestCurveSkeleton)
+  add_test(NAME Python.${test}
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py")
+  set_tests_properties(Python.${test} PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${POLYCUBEHEX_PYTHON_DIR};POLYCUBEHEX_DATA_DIR=${POLYCUBEHEX_DATA_DIR};POLYCUBEHEX_COMMAND=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/polycubehex")
+endforeach()

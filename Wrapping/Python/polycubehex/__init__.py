@@ -6,3 +6,4 @@ produce ordinary ``vtkmodules`` data objects.
 from .PolycubeHexFilters import *  # noqa: F401,F403  (the wrapped VTK module)
 
 __version__ = "0.1.0"
+from . import io  # noqa: E402,F401
