@@ -305,6 +305,7 @@ def check(name, poly):
 
 def main():
     out_dir = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
+    os.makedirs(out_dir, exist_ok=True)
     for name, make in MODELS.items():
         poly = make()
         tri = vtkTriangleFilter()
@@ -317,7 +318,8 @@ def main():
         writer.SetInputData(poly)
         writer.SetDataModeToBinary()
         writer.SetCompressorTypeToZLib()
-        writer.Write()
+        if not writer.Write():
+            raise RuntimeError(f"{name}: could not write {writer.GetFileName()}")
         print(f"{name:12s} {poly.GetNumberOfPoints():6d} points {poly.GetNumberOfCells():6d} triangles "
               f"volume {volume:.4f}")
 

@@ -73,6 +73,24 @@
           During remeshing, edges shorter than this fraction of the bounding-box diagonal are collapsed.
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="PruneFactor" command="SetPruneFactor"
+        number_of_elements="1" default_values="1.5">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Terminal branches shorter than this many times the radius at their junction are removed, shortest
+          first (twigs that the contraction leaves at rounded ends and on irregular meshes). 0 keeps CGAL's
+          graph unchanged.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="RefineCorrespondence" command="SetRefineCorrespondence"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Move each surface vertex's skeleton point along the skeleton to the nearest point of the branch CGAL
+          assigned it to. CGAL's vertices drift along the skeleton while contracting, so its raw correspondence
+          can be far from the vertex.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="TangentSmoothing" command="SetTangentSmoothing"
         number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="1" max="100"/>
@@ -91,6 +109,10 @@
       <PropertyGroup label="Remeshing during contraction">
         <Property name="MaxTriangleAngle"/>
         <Property name="MinEdgeLength"/>
+      </PropertyGroup>
+      <PropertyGroup label="Correspondence and pruning">
+        <Property name="PruneFactor"/>
+        <Property name="RefineCorrespondence"/>
       </PropertyGroup>
       <PropertyGroup label="Local frames">
         <Property name="TangentSmoothing"/>

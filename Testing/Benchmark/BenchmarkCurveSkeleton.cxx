@@ -1,0 +1,108 @@
+// Benchmark: vtkCurveSkeleton (input check, CGAL contraction, correspondence, pruning, frames, VTK output)
+// against a bare call of CGAL's extract_mean_curvature_flow_skeleton on the same mesh. Prints a table.
+//   BenchmarkCurveSkeleton [REPEATS] MODEL...
+// Each time is the best of REPEATS runs (default 3), in seconds of wall time.
+#include "MeanCurvatureSkeleton.h"
+#include "vtkCurveSkeleton.h"
+
+#include <vtkCellArray.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkOBJReader.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> Read(const std::string& path)
+{
+  vtkSmartPointer<vtkPolyData> surface;
+  if (path.size() > 4 && path.substr(path.size() - 4) == ".obj")
+  {
+    vtkNew<vtkOBJReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    surface = reader->GetOutput();
+  }
+  else
+  {
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    surface = reader->GetOutput();
+  }
+  return surface;
+}
+
+template <class F>
+double BestOf(int repeats, F&& f)
+{
+  double best = 1e300;
+  for (int r = 0; r < repeats; ++r)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    f();
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  return best;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  int first = 1, repeats = 3;
+  if (argc > 1 && std::string(argv[1]).find_first_not_of("0123456789") == std::string::npos)
+  {
+    repeats = std::max(1, std::atoi(argv[1]));
+    first = 2;
+  }
+  std::printf("| model | triangles | skeleton points (ours / CGAL) | seconds ours | seconds CGAL alone | ratio |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|\n");
+  for (int a = first; a < argc; ++a)
+  {
+    const std::string path = argv[a];
+    vtkSmartPointer<vtkPolyData> surface = Read(path);
+    if (!surface || surface->GetNumberOfPolys() == 0)
+    {
+      std::printf("| %s | (could not be read) | | | | |\n", path.c_str());
+      continue;
+    }
+    // The same arrays for the bare call (the files are clean: no repair changes them).
+    polycubehex::TriangleMesh mesh;
+    mesh.Points.resize(surface->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+    {
+      surface->GetPoint(i, mesh.Points[i].data());
+    }
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+    {
+      surface->GetCellPoints(c, ids);
+      mesh.Triangles.push_back({ int(ids->GetId(0)), int(ids->GetId(1)), int(ids->GetId(2)) });
+    }
+    vtkIdType oursPoints = 0;
+    const double ours = BestOf(repeats, [&]() {
+      vtkNew<vtkCurveSkeleton> filter;
+      filter->SetInputData(surface);
+      filter->Update();
+      oursPoints = filter->GetOutput(0)->GetNumberOfPoints();
+    });
+    int cgalPoints = 0;
+    const double cgal = BestOf(repeats, [&]() {
+      cgalPoints = polycubehex::ExtractMeanCurvatureSkeletonWithCGALDefaults(mesh).NumberOfPoints();
+    });
+    const std::string name = path.substr(path.find_last_of('/') + 1);
+    std::printf("| %s | %lld | %lld / %d | %.3f | %.3f | %.2f |\n", name.c_str(),
+      static_cast<long long>(mesh.Triangles.size()), static_cast<long long>(oursPoints), cgalPoints, ours, cgal,
+      ours / cgal);
+    std::fflush(stdout);
+  }
+  return 0;
+}
