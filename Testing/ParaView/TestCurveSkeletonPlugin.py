@@ -55,21 +55,24 @@ low, high = ids.GetRange()
 check(low >= 0 and high < graph.GetNumberOfPoints(), f"SkeletonPointId range {low}..{high}")
 check(surface.GetCellData().GetArray("SkeletonPointId") is not None, "SkeletonPointId on cells")
 
-# Bad input: an open surface (a plane of 4 x 4 quads) gives an error naming the defect and empty outputs,
-# and pvbatch goes on. The filter runs in this process (builtin session): observe its errors there.
-plane = Plane(XResolution=4, YResolution=4)
-bad = CurveSkeleton(Input=plane)
-errors = []
+# Bad input gives an error naming the defect and empty outputs, and pvbatch goes on. The filter runs in this
+# process (builtin session): observe its errors there.
+def expect_error(source, text):
+    bad = CurveSkeleton(Input=source)
+    errors = []
+
+    @calldata_type(VTK_STRING)
+    def on_error(caller, event, message):
+        errors.append(message)
+
+    bad.GetClientSideObject().AddObserver(vtkCommand.ErrorEvent, on_error)
+    bad.UpdatePipeline()
+    check(any(text in e for e in errors), f"expected an error with '{text}', got: {errors}")
+    check(servermanager.Fetch(bad, idx=0).GetNumberOfPoints() == 0, f"{text}: a skeleton was produced")
+    check(servermanager.Fetch(bad, idx=1).GetNumberOfPoints() == 0, f"{text}: a surface was produced")
 
 
-@calldata_type(VTK_STRING)
-def on_error(caller, event, message):
-    errors.append(message)
-
-
-bad.GetClientSideObject().AddObserver(vtkCommand.ErrorEvent, on_error)
-bad.UpdatePipeline()
-check(any("the surface is open: 16 boundary edges" in e for e in errors), f"errors: {errors}")
-check(servermanager.Fetch(bad, idx=0).GetNumberOfPoints() == 0, "open input gave a skeleton")
-check(servermanager.Fetch(bad, idx=1).GetNumberOfPoints() == 0, "open input gave a surface")
+expect_error(Plane(XResolution=4, YResolution=4), "the surface is open: 16 boundary edges")
+expect_error(AppendGeometry(Input=[Sphere(), Sphere(Center=[3, 0, 0])]), "the surface has 2 connected components")
+expect_error(Line(), "1 cell is not a surface cell")
 print("TestCurveSkeletonPlugin: all checks passed")
