@@ -10,3 +10,6 @@ set_target_properties(PolycubeHexCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(PolycubeHexCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(PolycubeHexCore PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL CGAL::Eigen3_support)
 target_compile_options(PolycubeHexCore PRIVATE -Wall -Wextra)
+# GCC 12 warns about std::set internals instantiated by CGAL's edge collapse (-Wdangling-pointer): a false
+# positive in library code, silenced for that one file.
+set_source_files_properties(MeanCurvatureSkeleton.cxx PROPERTIES COMPILE_OPTIONS "-Wno-dangling-pointer")

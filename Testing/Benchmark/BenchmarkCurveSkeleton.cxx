@@ -2,16 +2,15 @@
 // against a bare call of CGAL's extract_mean_curvature_flow_skeleton on the same mesh. Prints a table.
 //   BenchmarkCurveSkeleton [REPEATS] MODEL...
 // Each time is the best of REPEATS runs (default 3), in seconds of wall time.
+#include "../Cxx/FilterTesting.h"
 #include "MeanCurvatureSkeleton.h"
 #include "vtkCurveSkeleton.h"
 
 #include <vtkCellArray.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
-#include <vtkOBJReader.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
-#include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
 #include <chrono>
@@ -21,26 +20,6 @@
 
 namespace
 {
-vtkSmartPointer<vtkPolyData> Read(const std::string& path)
-{
-  vtkSmartPointer<vtkPolyData> surface;
-  if (path.size() > 4 && path.substr(path.size() - 4) == ".obj")
-  {
-    vtkNew<vtkOBJReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    surface = reader->GetOutput();
-  }
-  else
-  {
-    vtkNew<vtkXMLPolyDataReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    surface = reader->GetOutput();
-  }
-  return surface;
-}
-
 template <class F>
 double BestOf(int repeats, F&& f)
 {
@@ -68,7 +47,7 @@ int main(int argc, char* argv[])
   for (int a = first; a < argc; ++a)
   {
     const std::string path = argv[a];
-    vtkSmartPointer<vtkPolyData> surface = Read(path);
+    vtkSmartPointer<vtkPolyData> surface = filtertesting::ReadSurface(path);
     if (!surface || surface->GetNumberOfPolys() == 0)
     {
       std::printf("| %s | (could not be read) | | | | |\n", path.c_str());
