@@ -55,6 +55,9 @@ else()
     PROVIDES_MODULES polycubehex_modules
     ENABLE_TESTS OFF)
   vtk_module_build(MODULES ${polycubehex_modules} INSTALL_EXPORT PolycubeHex)
+  # find_package(PolycubeHex) from this build tree: -DPolycubeHex_DIR=build/vtk/lib/cmake/PolycubeHex.
+  configure_file(cmake/PolycubeHexConfig.cmake.in
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/PolycubeHex/PolycubeHexConfig.cmake" @ONLY)
   add_subdirectory(Wrapping)
   if(BUILD_TESTING)
     add_subdirectory(Testing)

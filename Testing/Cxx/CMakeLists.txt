@@ -22,3 +22,12 @@ polycubehex_filter_test(TestCurveSkeletonSharedData ARGS "${POLYCUBEHEX_SHARED_D
 polycubehex_filter_test(TestCurveSkeletonImage
   ARGS "${data_dir}" -V "${baseline_dir}/TestCurveSkeletonImage.png" -T "${temporary_dir}")
 set_tests_properties(Filters.TestCurveSkeletonImage PROPERTIES LABELS rendering)
+
+# The README's C++ usage, built as a separate project against this build tree.
+add_test(NAME Filters.FindPackageConsumer
+  COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/Consumer"
+    "${CMAKE_CURRENT_BINARY_DIR}/Consumer" --build-generator "${CMAKE_GENERATOR}"
+    --build-options "-DPolycubeHex_DIR=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/PolycubeHex"
+      "-DVTK_DIR=${VTK_DIR}" -DCMAKE_BUILD_TYPE=Release
+    --test-command consumer "${data_dir}/torus.vtp")
+set_tests_properties(Filters.FindPackageConsumer PROPERTIES PASS_REGULAR_EXPRESSION " 1 cycles")
