@@ -20,6 +20,7 @@ set(POLYCUBEHEX_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
   CACHE PATH "Real test surfaces with published figures; tests that need them skip when absent")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(spectra 1.0 CONFIG REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
 include(CGAL_Eigen3_support)
 

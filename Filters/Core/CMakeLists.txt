@@ -1,14 +1,17 @@
 # VTK-free algorithms on plain arrays and Eigen. Static and position independent: linked into the VTK
 # module (and so into the ParaView plugin) and into the unit tests, never installed on its own.
 add_library(PolycubeHexCore STATIC
+  Curvature.cxx
   MeanCurvatureSkeleton.cxx
+  SecondaryLaplacian.cxx
   SkeletonFrames.cxx
   SkeletonGraph.cxx
+  SpectralEmbedding.cxx
   SurfaceCheck.cxx
   TriangleMesh.cxx)
 set_target_properties(PolycubeHexCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(PolycubeHexCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
-target_link_libraries(PolycubeHexCore PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL CGAL::Eigen3_support)
+target_link_libraries(PolycubeHexCore PUBLIC Eigen3::Eigen PRIVATE Spectra::Spectra CGAL::CGAL CGAL::Eigen3_support)
 target_compile_options(PolycubeHexCore PRIVATE -Wall -Wextra)
 # GCC 12 warns about std::set internals instantiated by CGAL's edge collapse (-Wdangling-pointer): a false
 # positive in library code, silenced for that one file.

@@ -4,7 +4,11 @@
 
 #include "TriangleMesh.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
 
 namespace testmeshes
 {
@@ -29,6 +33,78 @@ inline TriangleMesh Icosahedron()
     { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 },
     { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
   return m;
+}
+
+/// Icosahedron subdivided `levels` times (each triangle into four), projected onto the sphere of `radius`:
+/// 10 * 4^levels + 2 vertices.
+inline TriangleMesh Icosphere(int levels, double radius = 1.0)
+{
+  TriangleMesh m = Icosahedron();
+  for (int level = 0; level < levels; ++level)
+  {
+    std::map<std::pair<int, int>, int> midpoint;
+    auto middle = [&](int a, int b) {
+      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      auto found = midpoint.find(key);
+      if (found != midpoint.end())
+      {
+        return found->second;
+      }
+      polycubehex::Vec3 p;
+      for (int c = 0; c < 3; ++c)
+      {
+        p[c] = 0.5 * (m.Points[a][c] + m.Points[b][c]);
+      }
+      m.Points.push_back(p);
+      midpoint[key] = m.NumberOfPoints() - 1;
+      return m.NumberOfPoints() - 1;
+    };
+    std::vector<polycubehex::Triangle> finer;
+    for (const auto& t : m.Triangles)
+    {
+      const int ab = middle(t[0], t[1]), bc = middle(t[1], t[2]), ca = middle(t[2], t[0]);
+      finer.push_back({ t[0], ab, ca });
+      finer.push_back({ t[1], bc, ab });
+      finer.push_back({ t[2], ca, bc });
+      finer.push_back({ ab, bc, ca });
+    }
+    m.Triangles = finer;
+  }
+  for (auto& p : m.Points)
+  {
+    const double norm = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    for (double& c : p)
+    {
+      c *= radius / norm;
+    }
+  }
+  return m;
+}
+
+/// Open cylinder of `radius` along z, n around by m along, height h: a grid of quads cut along one diagonal,
+/// so that every inner vertex's neighbourhood is symmetric under the half turn about its normal.
+inline TriangleMesh Cylinder(int n, int m, double radius, double height)
+{
+  TriangleMesh mesh;
+  const double pi = std::acos(-1.0);
+  for (int j = 0; j <= m; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const double u = 2 * pi * i / n;
+      mesh.Points.push_back({ radius * std::cos(u), radius * std::sin(u), height * j / m });
+    }
+  }
+  for (int j = 0; j < m; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const int a = j * n + i, b = j * n + (i + 1) % n, c = (j + 1) * n + (i + 1) % n, d = (j + 1) * n + i;
+      mesh.Triangles.push_back({ a, b, c });
+      mesh.Triangles.push_back({ a, c, d });
+    }
+  }
+  return mesh;
 }
 
 /// Torus as an n x m periodic grid, every quad cut along the same diagonal: every vertex has valence 6.
