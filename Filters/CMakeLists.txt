@@ -1,5 +1,6 @@
 set(classes
-  vtkCurveSkeleton)
+  vtkCurveSkeleton
+  vtkSLOSegmentation)
 set(private_headers
   vtkPolycubeHexSurface.h)
 set(private_sources

@@ -21,43 +21,6 @@
 
 vtkStandardNewMacro(vtkCurveSkeleton);
 
-namespace
-{
-template <class ArrayT, class Values>
-void AddArray(vtkDataSetAttributes* attributes, const char* name, const Values& values)
-{
-  vtkNew<ArrayT> array;
-  array->SetName(name);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  for (size_t i = 0; i < values.size(); ++i)
-  {
-    array->SetValue(static_cast<vtkIdType>(i), values[i]);
-  }
-  attributes->AddArray(array);
-}
-
-void AddVectors(vtkPointData* attributes, const char* name, const std::vector<polycubehex::Vec3>& values)
-{
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->SetNumberOfComponents(3);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  for (size_t i = 0; i < values.size(); ++i)
-  {
-    array->SetTypedTuple(static_cast<vtkIdType>(i), values[i].data());
-  }
-  attributes->AddArray(array);
-}
-
-void AddFieldValue(vtkFieldData* field, const char* name, int value)
-{
-  vtkNew<vtkIntArray> array;
-  array->SetName(name);
-  array->InsertNextValue(value);
-  field->AddArray(array);
-}
-} // namespace
-
 vtkCurveSkeleton::vtkCurveSkeleton()
 {
   this->SetNumberOfOutputPorts(2);
@@ -143,21 +106,21 @@ int vtkCurveSkeleton::RequestData(
   skeletonOutput->SetPoints(points);
   skeletonOutput->SetLines(lines);
   vtkPointData* pd = skeletonOutput->GetPointData();
-  AddArray<vtkDoubleArray>(pd, "Radius", radii);
-  AddArray<vtkIntArray>(pd, "Degree", polycubehex::SkeletonDegrees(graph));
-  AddVectors(pd, "Tangent", frames.Tangent);
-  AddVectors(pd, "FrameU", frames.U);
-  AddVectors(pd, "FrameV", frames.V);
+  polycubehex::AddArray<vtkDoubleArray>(pd, "Radius", radii);
+  polycubehex::AddArray<vtkIntArray>(pd, "Degree", polycubehex::SkeletonDegrees(graph));
+  polycubehex::AddVectors(pd, "Tangent", frames.Tangent);
+  polycubehex::AddVectors(pd, "FrameU", frames.U);
+  polycubehex::AddVectors(pd, "FrameV", frames.V);
   pd->SetActiveScalars("Radius");
   pd->SetActiveVectors("Tangent");
-  AddFieldValue(skeletonOutput->GetFieldData(), "NumberOfCycles", polycubehex::SkeletonCycleCount(graph));
-  AddFieldValue(skeletonOutput->GetFieldData(), "NumberOfIterations", result.Iterations);
-  AddFieldValue(skeletonOutput->GetFieldData(), "Converged", result.Converged ? 1 : 0);
+  polycubehex::AddFieldValue(skeletonOutput->GetFieldData(), "NumberOfCycles", polycubehex::SkeletonCycleCount(graph));
+  polycubehex::AddFieldValue(skeletonOutput->GetFieldData(), "NumberOfIterations", result.Iterations);
+  polycubehex::AddFieldValue(skeletonOutput->GetFieldData(), "Converged", result.Converged ? 1 : 0);
 
   polycubehex::BuildSurfaceOutput(input, surface, surfaceOutput);
-  AddArray<vtkIntArray>(surfaceOutput->GetPointData(), "SkeletonPointId", graph.SurfaceToSkeleton);
-  AddArray<vtkIntArray>(surfaceOutput->GetCellData(), "SkeletonPointId",
-    polycubehex::TriangleSkeletonPoints(surface.Mesh, graph.SurfaceToSkeleton));
+  polycubehex::AddArray<vtkIntArray>(surfaceOutput->GetPointData(), "SkeletonPointId", graph.SurfaceToSkeleton);
+  polycubehex::AddArray<vtkIntArray>(surfaceOutput->GetCellData(), "SkeletonPointId",
+    polycubehex::TriangleMajority(surface.Mesh, graph.SurfaceToSkeleton));
   this->UpdateProgress(1.0);
   return 1;
 }

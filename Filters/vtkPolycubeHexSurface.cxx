@@ -3,6 +3,8 @@
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
@@ -96,6 +98,38 @@ bool ExtractCheckedSurface(vtkAlgorithm* self, vtkPolyData* input, CheckedSurfac
     vtkWarningWithObjectMacro(self, << "Repaired the input without loss: " << w << ".");
   }
   return true;
+}
+
+void AddVectors(vtkDataSetAttributes* attributes, const char* name, const std::vector<Vec3>& values)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(3);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  for (size_t i = 0; i < values.size(); ++i)
+  {
+    array->SetTypedTuple(static_cast<vtkIdType>(i), values[i].data());
+  }
+  attributes->AddArray(array);
+}
+
+void AddFieldValue(vtkFieldData* field, const char* name, int value)
+{
+  vtkNew<vtkIntArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  field->AddArray(array);
+}
+
+void AddFieldValues(vtkFieldData* field, const char* name, const std::vector<double>& values)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  for (double v : values)
+  {
+    array->InsertNextValue(v);
+  }
+  field->AddArray(array);
 }
 
 void BuildSurfaceOutput(vtkPolyData* input, const CheckedSurface& surface, vtkPolyData* output)

@@ -13,11 +13,14 @@
 #include "SurfaceCheck.h"
 #include "TriangleMesh.h"
 
+#include <vtkDataSetAttributes.h>
+#include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
 #include <vector>
 
 class vtkAlgorithm;
+class vtkFieldData;
 class vtkPolyData;
 
 namespace polycubehex
@@ -37,6 +40,29 @@ struct CheckedSurface
  * returns false; on success warns about the lossless repairs that were applied.
  */
 bool ExtractCheckedSurface(vtkAlgorithm* self, vtkPolyData* input, CheckedSurface& surface);
+
+/// Adds a one-component array named `name` holding `values` to `attributes`.
+template <class ArrayT, class Values>
+void AddArray(vtkDataSetAttributes* attributes, const char* name, const Values& values)
+{
+  vtkNew<ArrayT> array;
+  array->SetName(name);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  for (size_t i = 0; i < values.size(); ++i)
+  {
+    array->SetValue(static_cast<vtkIdType>(i), values[i]);
+  }
+  attributes->AddArray(array);
+}
+
+/// Adds a three-component double array.
+void AddVectors(vtkDataSetAttributes* attributes, const char* name, const std::vector<Vec3>& values);
+
+/// Adds a one-tuple int array to field data.
+void AddFieldValue(vtkFieldData* field, const char* name, int value);
+
+/// Adds a double array with `values` as its tuples (one component) to field data.
+void AddFieldValues(vtkFieldData* field, const char* name, const std::vector<double>& values);
 
 /// Writes the checked surface into `output` with the input's point data (through SourcePoint) and cell data.
 void BuildSurfaceOutput(vtkPolyData* input, const CheckedSurface& surface, vtkPolyData* output);

@@ -1,9 +1,13 @@
 # VTK-free algorithms on plain arrays and Eigen. Static and position independent: linked into the VTK
 # module (and so into the ParaView plugin) and into the unit tests, never installed on its own.
 add_library(PolycubeHexCore STATIC
+  BoundaryEnhancedCVT.cxx
   Curvature.cxx
+  KMedoids.cxx
   MeanCurvatureSkeleton.cxx
   SecondaryLaplacian.cxx
+  SegmentConnectivity.cxx
+  SLOSegmentation.cxx
   SkeletonFrames.cxx
   SkeletonGraph.cxx
   SpectralEmbedding.cxx

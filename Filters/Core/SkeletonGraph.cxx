@@ -356,17 +356,4 @@ int PruneShortBranches(SkeletonGraph& skeleton, const std::vector<double>& radiu
   return pruned;
 }
 
-std::vector<int> TriangleSkeletonPoints(const TriangleMesh& mesh, const std::vector<int>& surfaceToSkeleton)
-{
-  std::vector<int> result(mesh.NumberOfTriangles(), -1);
-  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
-  {
-    const int a = surfaceToSkeleton[mesh.Triangles[t][0]];
-    const int b = surfaceToSkeleton[mesh.Triangles[t][1]];
-    const int c = surfaceToSkeleton[mesh.Triangles[t][2]];
-    result[t] = (a == b || a == c) ? a : (b == c ? b : std::min({ a, b, c }));
-  }
-  return result;
-}
-
 } // namespace polycubehex

@@ -66,8 +66,6 @@ std::vector<double> SkeletonRadii(const SkeletonGraph& skeleton, const std::vect
  */
 int PruneShortBranches(SkeletonGraph& skeleton, const std::vector<double>& radius, double factor);
 
-/// Skeleton point of each triangle: the point at least two of its vertices belong to, else the smallest of the three.
-std::vector<int> TriangleSkeletonPoints(const TriangleMesh& mesh, const std::vector<int>& surfaceToSkeleton);
 
 } // namespace polycubehex
 

@@ -210,6 +210,19 @@ double TriangleArea(const TriangleMesh& mesh, int t)
   return 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
 }
 
+std::vector<int> TriangleMajority(const TriangleMesh& mesh, const std::vector<int>& vertexLabels)
+{
+  std::vector<int> result(mesh.NumberOfTriangles());
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    const int a = vertexLabels[mesh.Triangles[t][0]];
+    const int b = vertexLabels[mesh.Triangles[t][1]];
+    const int c = vertexLabels[mesh.Triangles[t][2]];
+    result[t] = (a == b || a == c) ? a : (b == c ? b : std::min({ a, b, c }));
+  }
+  return result;
+}
+
 double SignedVolume(const TriangleMesh& mesh)
 {
   // Relative to the first point, so that far-from-origin models keep their precision.

@@ -100,6 +100,9 @@ double BoundingBoxDiagonal(const std::vector<Vec3>& points);
 /// Area of triangle t.
 double TriangleArea(const TriangleMesh& mesh, int t);
 
+/// Label of each triangle from its vertices' labels: the one at least two share, else the smallest.
+std::vector<int> TriangleMajority(const TriangleMesh& mesh, const std::vector<int>& vertexLabels);
+
 /// Signed enclosed volume (divergence theorem); positive for a closed outward-oriented surface.
 double SignedVolume(const TriangleMesh& mesh);
 

@@ -186,7 +186,7 @@ void TestTriangleMajority()
   m.Points.resize(4);
   m.Triangles = { { 0, 1, 2 }, { 1, 2, 3 } };
   const std::vector<int> owner{ 7, 7, 4, 2 };
-  const std::vector<int> t = TriangleSkeletonPoints(m, owner);
+  const std::vector<int> t = TriangleMajority(m, owner);
   CHECK_EQUAL(t[0], 7);
   CHECK_EQUAL(t[1], 2); // all different: the smallest
 }

@@ -1,0 +1,167 @@
+#include "SegmentConnectivity.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+namespace polycubehex
+{
+
+namespace
+{
+double Distance(const Vec3& a, const Vec3& b)
+{
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// Renumbers arbitrary ids to 0.. in the order of first appearance.
+int Renumber(std::vector<int>& ids)
+{
+  std::map<int, int> number;
+  for (int& id : ids)
+  {
+    auto inserted = number.emplace(id, static_cast<int>(number.size()));
+    id = inserted.first->second;
+  }
+  return static_cast<int>(number.size());
+}
+} // namespace
+
+WeightedGraph VertexGraph(const TriangleMesh& mesh, const MeshTopology& topology)
+{
+  WeightedGraph graph;
+  graph.Edges = topology.GetEdgeVertices();
+  for (const auto& e : graph.Edges)
+  {
+    graph.EdgeWeights.push_back(Distance(mesh.Points[e[0]], mesh.Points[e[1]]));
+  }
+  graph.ElementWeights.assign(mesh.NumberOfPoints(), 0.0);
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    const double third = TriangleArea(mesh, t) / 3.0;
+    for (int v : mesh.Triangles[t])
+    {
+      graph.ElementWeights[v] += third;
+    }
+  }
+  return graph;
+}
+
+WeightedGraph TriangleGraph(const TriangleMesh& mesh, const MeshTopology& topology)
+{
+  WeightedGraph graph;
+  const CompressedRows& edgeTriangles = topology.GetEdgeTriangles();
+  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  {
+    if (edgeTriangles.RowSize(e) == 2)
+    {
+      const int* t = edgeTriangles.RowBegin(e);
+      graph.Edges.push_back({ t[0], t[1] });
+      const auto& ab = topology.GetEdgeVertices()[e];
+      graph.EdgeWeights.push_back(Distance(mesh.Points[ab[0]], mesh.Points[ab[1]]));
+    }
+  }
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    graph.ElementWeights.push_back(TriangleArea(mesh, t));
+  }
+  return graph;
+}
+
+int LabelComponents(const WeightedGraph& graph, const std::vector<int>& labels, std::vector<int>& components)
+{
+  const int n = static_cast<int>(labels.size());
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[x] != x)
+    {
+      x = parent[x] = parent[parent[x]];
+    }
+    return x;
+  };
+  for (const auto& e : graph.Edges)
+  {
+    if (labels[e[0]] == labels[e[1]])
+    {
+      const int a = find(e[0]), b = find(e[1]);
+      parent[std::max(a, b)] = std::min(a, b); // the root is the smallest element
+    }
+  }
+  components.resize(n);
+  for (int i = 0; i < n; ++i)
+  {
+    components[i] = find(i);
+  }
+  return Renumber(components);
+}
+
+double BoundaryLength(const WeightedGraph& graph, const std::vector<int>& labels)
+{
+  double length = 0.0;
+  for (size_t e = 0; e < graph.Edges.size(); ++e)
+  {
+    if (labels[graph.Edges[e][0]] != labels[graph.Edges[e][1]])
+    {
+      length += graph.EdgeWeights[e];
+    }
+  }
+  return length;
+}
+
+std::vector<int> MakeSegmentsConnected(
+  const WeightedGraph& graph, const std::vector<int>& labels, double minimumFraction)
+{
+  std::vector<int> segment;
+  int count = LabelComponents(graph, labels, segment);
+  const double total = std::accumulate(graph.ElementWeights.begin(), graph.ElementWeights.end(), 0.0);
+  const double threshold = minimumFraction * total;
+  while (count > 1)
+  {
+    std::vector<double> weight(count, 0.0);
+    for (size_t i = 0; i < segment.size(); ++i)
+    {
+      weight[segment[i]] += graph.ElementWeights[i];
+    }
+    const int smallest = static_cast<int>(std::min_element(weight.begin(), weight.end()) - weight.begin());
+    if (!(weight[smallest] < threshold))
+    {
+      break;
+    }
+    // The neighbour with the longest shared boundary (the smaller id on a tie).
+    std::map<int, double> shared;
+    for (size_t e = 0; e < graph.Edges.size(); ++e)
+    {
+      const int a = segment[graph.Edges[e][0]], b = segment[graph.Edges[e][1]];
+      if (a != b && (a == smallest || b == smallest))
+      {
+        shared[a == smallest ? b : a] += graph.EdgeWeights[e];
+      }
+    }
+    if (shared.empty())
+    {
+      break; // an isolated component (cannot happen on a connected surface)
+    }
+    int target = shared.begin()->first;
+    for (const auto& s : shared)
+    {
+      if (s.second > shared[target])
+      {
+        target = s.first;
+      }
+    }
+    for (int& s : segment)
+    {
+      s = s == smallest ? target : s;
+    }
+    // Merging may join the target with nothing new; renumbering keeps ids dense and ordered.
+    count = Renumber(segment);
+  }
+  // Merged pieces of one label stay one segment only if connected: recompute components.
+  std::vector<int> result;
+  LabelComponents(graph, segment, result);
+  return result;
+}
+
+} // namespace polycubehex
