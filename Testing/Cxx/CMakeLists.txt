@@ -31,3 +31,5 @@ add_test(NAME Filters.FindPackageConsumer
       "-DVTK_DIR=${VTK_DIR}" -DCMAKE_BUILD_TYPE=Release
     --test-command consumer "${data_dir}/torus.vtp")
 set_tests_properties(Filters.FindPackageConsumer PROPERTIES PASS_REGULAR_EXPRESSION " 1 cycles")
+
+polycubehex_filter_test(TestSLOSegmentation ARGS "${data_dir}")
