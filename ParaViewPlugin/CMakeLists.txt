@@ -8,4 +8,5 @@ paraview_add_plugin(PolycubeHex
   # The compiled Qt help needs Qt5 development files; tooltips come from the XML <Documentation> anyway.
   XML_DOCUMENTATION OFF
   SERVER_MANAGER_XML
-    CurveSkeleton.xml)
+    CurveSkeleton.xml
+    SLOSegmentation.xml)

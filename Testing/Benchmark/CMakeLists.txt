@@ -1,3 +1,6 @@
 # Benchmarks: programs that print tables (README.md, "Benchmarks"); not tests.
 add_executable(BenchmarkCurveSkeleton BenchmarkCurveSkeleton.cxx)
 target_link_libraries(BenchmarkCurveSkeleton PRIVATE PolycubeHex::Filters PolycubeHexCore VTK::IOXML VTK::IOGeometry)
+add_executable(BenchmarkSLOSegmentation BenchmarkSLOSegmentation.cxx)
+target_link_libraries(BenchmarkSLOSegmentation PRIVATE PolycubeHex::Filters PolycubeHexCore
+  VTK::IOXML VTK::IOGeometry VTK::FiltersCore VTK::FiltersModeling)

@@ -33,3 +33,6 @@ add_test(NAME Filters.FindPackageConsumer
 set_tests_properties(Filters.FindPackageConsumer PROPERTIES PASS_REGULAR_EXPRESSION " 1 cycles")
 
 polycubehex_filter_test(TestSLOSegmentation ARGS "${data_dir}")
+polycubehex_filter_test(TestSLOSegmentationImage
+  ARGS "${data_dir}" -V "${baseline_dir}/TestSLOSegmentationImage.png" -T "${temporary_dir}")
+set_tests_properties(Filters.TestSLOSegmentationImage PROPERTIES LABELS rendering)

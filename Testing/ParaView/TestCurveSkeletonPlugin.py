@@ -7,35 +7,12 @@ import sys
 
 from paraview.simple import *  # noqa: F401,F403
 from paraview import servermanager
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING
-from vtkmodules.vtkCommonCore import vtkCommand
+
+from plugin_testing import check, check_proxy_definition, expect_error
 
 plugin, data = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())
-
-
-def check(condition, message):
-    if not condition:
-        raise AssertionError(message)
-
-
-prototype = servermanager.ProxyManager().GetPrototypeProxy("filters", "PolycubeHexCurveSkeleton")
-check(prototype is not None, "the plugin did not register the Curve Skeleton proxy")
-hints = prototype.GetHints()
-menu = hints.FindNestedElementByName("ShowInMenu") if hints else None
-check(menu is not None and menu.GetAttribute("category") == "Polycube", "not in the Polycube menu")
-iterator = prototype.NewPropertyIterator()
-iterator.Begin()
-undocumented = []
-while not iterator.IsAtEnd():
-    prop = iterator.GetProperty()
-    documentation = prop.GetDocumentation()
-    if documentation is None or not documentation.GetDescription().strip():
-        undocumented.append(iterator.GetKey())
-    iterator.Next()
-check(not undocumented, f"properties without documentation: {undocumented}")
-
+check_proxy_definition("PolycubeHexCurveSkeleton")
 reader = XMLPolyDataReader(FileName=[data + "/t_junction.vtp"])
 skeleton = CurveSkeleton(Input=reader)
 skeleton.UpdatePipeline()
@@ -55,24 +32,9 @@ low, high = ids.GetRange()
 check(low >= 0 and high < graph.GetNumberOfPoints(), f"SkeletonPointId range {low}..{high}")
 check(surface.GetCellData().GetArray("SkeletonPointId") is not None, "SkeletonPointId on cells")
 
-# Bad input gives an error naming the defect and empty outputs, and pvbatch goes on. The filter runs in this
-# process (builtin session): observe its errors there.
-def expect_error(source, text):
-    bad = CurveSkeleton(Input=source)
-    errors = []
-
-    @calldata_type(VTK_STRING)
-    def on_error(caller, event, message):
-        errors.append(message)
-
-    bad.GetClientSideObject().AddObserver(vtkCommand.ErrorEvent, on_error)
-    bad.UpdatePipeline()
-    check(any(text in e for e in errors), f"expected an error with '{text}', got: {errors}")
-    check(servermanager.Fetch(bad, idx=0).GetNumberOfPoints() == 0, f"{text}: a skeleton was produced")
-    check(servermanager.Fetch(bad, idx=1).GetNumberOfPoints() == 0, f"{text}: a surface was produced")
-
-
-expect_error(Plane(XResolution=4, YResolution=4), "the surface is open: 16 boundary edges")
-expect_error(AppendGeometry(Input=[Sphere(), Sphere(Center=[3, 0, 0])]), "the surface has 2 connected components")
-expect_error(Line(), "1 cell is not a surface cell")
+# Bad input: an error naming the defect, empty outputs, and pvbatch goes on.
+expect_error(CurveSkeleton(Input=Plane(XResolution=4, YResolution=4)), "the surface is open: 16 boundary edges", (0, 1))
+expect_error(CurveSkeleton(Input=AppendGeometry(Input=[Sphere(), Sphere(Center=[3, 0, 0])])),
+             "the surface has 2 connected components", (0, 1))
+expect_error(CurveSkeleton(Input=Line()), "1 cell is not a surface cell", (0, 1))
 print("TestCurveSkeletonPlugin: all checks passed")
