@@ -21,13 +21,15 @@ double Seconds(std::chrono::steady_clock::time_point start)
 }
 } // namespace
 
-SLOEmbedding ComputeSLOEmbedding(const TriangleMesh& mesh, int numberOfModes, double curvatureEpsilon)
+SLOEmbedding ComputeSLOEmbedding(const TriangleMesh& mesh, int numberOfModes, double curvatureEpsilon,
+  const ProgressCallback& progress)
 {
   SLOEmbedding embedding;
   const double diagonal = BoundingBoxDiagonal(mesh.Points);
   const std::vector<Tensor2> forms = SecondFundamentalForms(mesh, VertexNormals(mesh));
   const SecondaryLaplacian slo = AssembleSecondaryLaplacian(mesh, forms, curvatureEpsilon / diagonal);
   embedding.ClampedTriangles = slo.ClampedTriangles;
+  ReportProgress(progress, 0.25); // the operator costs about a quarter of the eigen solve (benchmark)
   const EigenPairs pairs = SmallestEigenPairs(slo.Stiffness, slo.Mass, numberOfModes + 1);
   if (!pairs.Converged)
   {
@@ -97,7 +99,8 @@ SLOSegmentationResult SegmentBySLO(
 {
   SLOSegmentationResult result;
   auto start = std::chrono::steady_clock::now();
-  result.Embedding = ComputeSLOEmbedding(mesh, parameters.NumberOfModes, parameters.CurvatureEpsilon);
+  result.Embedding = ComputeSLOEmbedding(mesh, parameters.NumberOfModes, parameters.CurvatureEpsilon,
+    [&](double f) { ReportProgress(progress, 0.4 * f); });
   result.EmbeddingSeconds = Seconds(start);
   if (!result.Embedding.Error.empty())
   {

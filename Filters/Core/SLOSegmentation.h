@@ -79,7 +79,8 @@ struct SLOSegmentationResult
 };
 
 /// Curvature, SLO and eigen solve. On failure Error says why and Coordinates is empty.
-SLOEmbedding ComputeSLOEmbedding(const TriangleMesh& mesh, int numberOfModes, double curvatureEpsilon);
+SLOEmbedding ComputeSLOEmbedding(const TriangleMesh& mesh, int numberOfModes, double curvatureEpsilon,
+  const ProgressCallback& progress = {});
 
 /// Clusters an embedding (rows = vertices) with `parameters.Method`; vertexRings are N_ω for the CVT.
 SLOClustering ClusterEmbedding(const Eigen::MatrixXd& embedding, const CompressedRows& vertexRings,

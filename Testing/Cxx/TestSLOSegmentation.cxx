@@ -8,6 +8,7 @@
 #include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
+#include <vtkMath.h>
 #include <vtkPointData.h>
 
 #include <algorithm>
@@ -182,6 +183,34 @@ void TestOutputsAndDeterminism(const std::string& data)
   }
 }
 
+double BoundaryLength(const Segmentation& s)
+{
+  double length = 0.0;
+  for (const auto& e : Edges(s.Output))
+  {
+    if (s.Segment[e.first] != s.Segment[e.second])
+    {
+      double a[3], b[3];
+      s.Output->GetPoint(e.first, a);
+      s.Output->GetPoint(e.second, b);
+      length += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+    }
+  }
+  return length;
+}
+
+void TestBoundaryTerm(const std::string& data)
+{
+  // Eight parts of the dumbbell: the balls' embeddings are round, and k-means cuts them by long boundaries
+  // across; the boundary term shortens them (same embedding, same L, same seeds).
+  auto input = filtertesting::ReadSurface(data + "/dumbbell.vtp");
+  const Segmentation cvt = Segment(input, 8, vtkSLOSegmentation::CVT);
+  const Segmentation kmeans = Segment(input, 8, vtkSLOSegmentation::KMEANS);
+  const double a = BoundaryLength(cvt), b = BoundaryLength(kmeans);
+  std::cout << "dumbbell, 8 parts: boundary length CVT " << a << ", k-means " << b << "\n";
+  CHECK(a < 0.6 * b);
+}
+
 void TestParameterErrors(const std::string& data)
 {
   auto input = filtertesting::ReadSurface(data + "/box.vtp");
@@ -224,6 +253,7 @@ int main(int argc, char* argv[])
   const std::string data = argv[1];
   TestParts(data);
   TestOutputsAndDeterminism(data);
+  TestBoundaryTerm(data);
   TestParameterErrors(data);
   return testharness::Finish("TestSLOSegmentation");
 }
