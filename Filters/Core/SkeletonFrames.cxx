@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 
 namespace polycubehex
 {
@@ -102,72 +101,8 @@ SkeletonFrames ComputeSkeletonFrames(const SkeletonGraph& skeleton, int smoothin
   const std::vector<int> degree = SkeletonDegrees(skeleton);
   const CompressedRows adjacency = SkeletonAdjacency(skeleton);
 
-  // Chains: from every non-degree-2 point along each incident edge; then the pure cycles that remain.
-  std::vector<std::vector<int>> chains;
-  std::vector<std::pair<int, int>> usedEdges;
-  auto edgeUsed = [&](int a, int b) {
-    return std::binary_search(usedEdges.begin(), usedEdges.end(), std::make_pair(std::min(a, b), std::max(a, b)));
-  };
-  auto useEdge = [&](int a, int b) {
-    auto key = std::make_pair(std::min(a, b), std::max(a, b));
-    usedEdges.insert(std::lower_bound(usedEdges.begin(), usedEdges.end(), key), key);
-  };
-  auto walk = [&](int start, int second) {
-    std::vector<int> chain{ start, second };
-    useEdge(start, second);
-    int previous = start, current = second;
-    while (degree[current] == 2 && current != start)
-    {
-      const int* nb = adjacency.RowBegin(current);
-      const int next = nb[0] == previous ? nb[1] : nb[0];
-      if (edgeUsed(current, next))
-      {
-        break;
-      }
-      useEdge(current, next);
-      chain.push_back(next);
-      previous = current;
-      current = next;
-    }
-    return chain;
-  };
-  for (int s = 0; s < n; ++s)
-  {
-    if (degree[s] == 2)
-    {
-      continue;
-    }
-    for (const int* t = adjacency.RowBegin(s); t != adjacency.RowEnd(s); ++t)
-    {
-      if (!edgeUsed(s, *t))
-      {
-        chains.push_back(walk(s, *t));
-      }
-    }
-  }
-  for (int s = 0; s < n; ++s)
-  {
-    for (const int* t = adjacency.RowBegin(s); t != adjacency.RowEnd(s); ++t)
-    {
-      if (!edgeUsed(s, *t))
-      {
-        chains.push_back(walk(s, *t));
-      }
-    }
-  }
-
-  // Chains at each point, to continue the breadth-first visit from a framed point.
-  std::vector<std::vector<int>> chainsAt(n);
-  for (size_t c = 0; c < chains.size(); ++c)
-  {
-    chainsAt[chains[c].front()].push_back(static_cast<int>(c));
-    if (chains[c].back() != chains[c].front())
-    {
-      chainsAt[chains[c].back()].push_back(static_cast<int>(c));
-    }
-  }
-
-  std::vector<char> framed(n, 0), chainDone(chains.size(), 0);
+  const std::vector<SkeletonChain> chains = DecomposeSkeleton(skeleton);
+  std::vector<char> framed(n, 0);
   auto smoothedTangent = [&](const std::vector<int>& chain, int i) {
     const int edges = static_cast<int>(chain.size()) - 1;
     const bool closed = chain.front() == chain.back() && edges > 2;
@@ -192,10 +127,25 @@ SkeletonFrames ComputeSkeletonFrames(const SkeletonGraph& skeleton, int smoothin
     }
     return sum;
   };
-  auto frameChain = [&](std::vector<int> chain, std::deque<int>& queue) {
-    if (!framed[chain.front()])
+  for (const SkeletonChain& c : chains)
+  {
+    const std::vector<int>& chain = c.Points;
+    if (c.StartsComponent)
     {
-      std::reverse(chain.begin(), chain.end());
+      // The root: its frame from the first chain's direction and the global axis least aligned with it.
+      Vec3 t{ 1.0, 0.0, 0.0 };
+      if (chain.size() > 1)
+      {
+        t = smoothedTangent(chain, 0);
+        if (!Normalize(t))
+        {
+          t = { 1.0, 0.0, 0.0 };
+        }
+      }
+      frames.Tangent[chain.front()] = t;
+      frames.U[chain.front()] = AnyPerpendicular(t);
+      frames.V[chain.front()] = Cross(t, frames.U[chain.front()]);
+      framed[chain.front()] = 1;
     }
     Vec3 t = frames.Tangent[chain.front()];
     Vec3 u = frames.U[chain.front()];
@@ -219,55 +169,6 @@ SkeletonFrames ComputeSkeletonFrames(const SkeletonGraph& skeleton, int smoothin
       framed[p] = 1;
       t = tangent;
       u = pu;
-      if (degree[p] != 2)
-      {
-        queue.push_back(p);
-      }
-    }
-  };
-
-  for (int pass = 0; pass < 3; ++pass)
-  {
-    for (int s = 0; s < n; ++s)
-    {
-      // Root preference: an end point, then a junction, then anything (a pure cycle or an isolated point).
-      const bool eligible = pass == 0 ? degree[s] == 1 : (pass == 1 ? degree[s] > 2 : true);
-      if (framed[s] || !eligible)
-      {
-        continue;
-      }
-      Vec3 t{ 1.0, 0.0, 0.0 };
-      if (!chainsAt[s].empty())
-      {
-        std::vector<int> chain = chains[chainsAt[s].front()];
-        if (chain.front() != s)
-        {
-          std::reverse(chain.begin(), chain.end());
-        }
-        t = smoothedTangent(chain, 0);
-        if (!Normalize(t))
-        {
-          t = { 1.0, 0.0, 0.0 };
-        }
-      }
-      frames.Tangent[s] = t;
-      frames.U[s] = AnyPerpendicular(t);
-      frames.V[s] = Cross(t, frames.U[s]);
-      framed[s] = 1;
-      std::deque<int> queue{ s };
-      while (!queue.empty())
-      {
-        const int p = queue.front();
-        queue.pop_front();
-        for (int c : chainsAt[p])
-        {
-          if (!chainDone[c])
-          {
-            chainDone[c] = 1;
-            frameChain(chains[c], queue);
-          }
-        }
-      }
     }
   }
   return frames;

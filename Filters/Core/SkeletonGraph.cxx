@@ -43,6 +43,154 @@ CompressedRows SkeletonAdjacency(const SkeletonGraph& skeleton)
   return rows;
 }
 
+std::vector<SkeletonChain> DecomposeSkeleton(const SkeletonGraph& skeleton)
+{
+  const int n = skeleton.NumberOfPoints();
+  const std::vector<int> degree = SkeletonDegrees(skeleton);
+  const CompressedRows adjacency = SkeletonAdjacency(skeleton);
+
+  // Chains: from every non-degree-2 point along each incident edge; then the pure cycles that remain.
+  std::vector<std::vector<int>> chains;
+  std::vector<std::pair<int, int>> usedEdges;
+  auto edgeKey = [](int a, int b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
+  auto edgeUsed = [&](int a, int b) { return std::binary_search(usedEdges.begin(), usedEdges.end(), edgeKey(a, b)); };
+  auto useEdge = [&](int a, int b) {
+    const auto key = edgeKey(a, b);
+    usedEdges.insert(std::lower_bound(usedEdges.begin(), usedEdges.end(), key), key);
+  };
+  auto walk = [&](int start, int second) {
+    std::vector<int> chain{ start, second };
+    useEdge(start, second);
+    int previous = start, current = second;
+    while (degree[current] == 2 && current != start)
+    {
+      const int* nb = adjacency.RowBegin(current);
+      const int next = nb[0] == previous ? nb[1] : nb[0];
+      if (edgeUsed(current, next))
+      {
+        break;
+      }
+      useEdge(current, next);
+      chain.push_back(next);
+      previous = current;
+      current = next;
+    }
+    return chain;
+  };
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    for (int s = 0; s < n; ++s)
+    {
+      if (pass == 0 && degree[s] == 2)
+      {
+        continue;
+      }
+      for (const int* t = adjacency.RowBegin(s); t != adjacency.RowEnd(s); ++t)
+      {
+        if (!edgeUsed(s, *t))
+        {
+          chains.push_back(walk(s, *t));
+        }
+      }
+    }
+  }
+
+  std::vector<std::vector<int>> chainsAt(n);
+  for (size_t c = 0; c < chains.size(); ++c)
+  {
+    chainsAt[chains[c].front()].push_back(static_cast<int>(c));
+    if (chains[c].back() != chains[c].front())
+    {
+      chainsAt[chains[c].back()].push_back(static_cast<int>(c));
+    }
+  }
+
+  // A chain is on a cycle when its ends stay connected without it.
+  auto onCycle = [&](size_t c) {
+    const std::vector<int>& chain = chains[c];
+    if (chain.front() == chain.back())
+    {
+      return true;
+    }
+    std::vector<char> seen(n, 0);
+    std::vector<int> stack{ chain.front() };
+    seen[chain.front()] = 1;
+    while (!stack.empty())
+    {
+      const int p = stack.back();
+      stack.pop_back();
+      for (int d : chainsAt[p])
+      {
+        if (static_cast<size_t>(d) == c)
+        {
+          continue;
+        }
+        for (int q : { chains[d].front(), chains[d].back() })
+        {
+          if (!seen[q])
+          {
+            seen[q] = 1;
+            stack.push_back(q);
+          }
+        }
+      }
+    }
+    return seen[chain.back()] != 0;
+  };
+
+  std::vector<SkeletonChain> ordered;
+  std::vector<char> reached(n, 0), chainDone(chains.size(), 0);
+  for (int pass = 0; pass < 3; ++pass)
+  {
+    for (int s = 0; s < n; ++s)
+    {
+      const bool eligible = pass == 0 ? degree[s] == 1 : (pass == 1 ? degree[s] > 2 : true);
+      if (reached[s] || !eligible)
+      {
+        continue;
+      }
+      reached[s] = 1;
+      bool first = true;
+      if (chainsAt[s].empty())
+      {
+        ordered.push_back({ { s }, true, false }); // an isolated point
+        continue;
+      }
+      std::vector<int> queue{ s };
+      for (size_t head = 0; head < queue.size(); ++head)
+      {
+        const int p = queue[head];
+        for (int c : chainsAt[p])
+        {
+          if (chainDone[c])
+          {
+            continue;
+          }
+          chainDone[c] = 1;
+          SkeletonChain chain{ chains[c], first, onCycle(c) };
+          first = false;
+          if (chain.Points.front() != p)
+          {
+            std::reverse(chain.Points.begin(), chain.Points.end());
+          }
+          const int end = chain.Points.back();
+          if (!reached[end])
+          {
+            reached[end] = 1;
+            queue.push_back(end);
+          }
+          for (int q : chain.Points)
+          {
+            reached[q] = 1;
+          }
+          ordered.push_back(std::move(chain));
+        }
+      }
+    }
+  }
+  return ordered;
+}
+
 int SkeletonCycleCount(const SkeletonGraph& skeleton)
 {
   const int n = skeleton.NumberOfPoints();

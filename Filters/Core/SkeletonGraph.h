@@ -30,6 +30,25 @@ std::vector<int> SkeletonDegrees(const SkeletonGraph& skeleton);
 /// Skeleton points joined to each skeleton point, sorted.
 CompressedRows SkeletonAdjacency(const SkeletonGraph& skeleton);
 
+/**
+ * A chain: a maximal path through points of degree 2 (or a whole cycle of them, first point repeated last).
+ * StartsComponent: the first chain of its component, starting at the component's root (the lowest-index end
+ * point, else the lowest-index junction, else the lowest index). OnCycle: its edges lie on a cycle of the graph
+ * (they are not bridges).
+ */
+struct SkeletonChain
+{
+  std::vector<int> Points;
+  bool StartsComponent = false;
+  bool OnCycle = false;
+};
+
+/**
+ * The chains in breadth-first order from each component's root, each oriented so that its first point is the
+ * root or an end of an earlier chain. Deterministic.
+ */
+std::vector<SkeletonChain> DecomposeSkeleton(const SkeletonGraph& skeleton);
+
 /// Independent cycles of the graph: edges - points + connected components.
 int SkeletonCycleCount(const SkeletonGraph& skeleton);
 
