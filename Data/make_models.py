@@ -118,23 +118,24 @@ def rotated_box():
 
 
 def l_block():
-    """An L-shaped prism of three unit voxels (an L in the xy plane), 6 quads a voxel face."""
-    return polydata(*voxel_surface([(0, 0, 0), (1, 0, 0), (0, 1, 0)], 6))
+    """An L-shaped prism of five unit voxels (arms of length 3 in the xy plane), 5 quads a voxel face. The arms
+    are long enough for the skeleton to follow them (the skeleton of a fatter L runs along its diagonal)."""
+    return polydata(*voxel_surface([(0, 0, 0), (1, 0, 0), (2, 0, 0), (0, 1, 0), (0, 2, 0)], 5))
 
 
 def parabola():
-    """A tube of square section (0.4 x 0.4) swept along the parabola y = 0.5 x^2, x in [-1.5, 1.5]
-    (the shape of the paper's Fig. 2): a straight 30 x 1 x 1 voxel bar bent by mapping its long axis onto the
-    parabola, its cross-section onto the parabola's normal plane."""
-    bar = [(i, 0, 0) for i in range(30)]
+    """A tube of square section (0.4 x 0.4) swept along the parabola y = 0.5 x^2, x in [-2.5, 2.5]
+    (the U of the paper's Fig. 2; the ends turn by 68 degrees): a straight 40 x 1 x 1 voxel bar bent by mapping
+    its long axis onto the parabola, its cross-section onto the parabola's normal plane."""
+    bar = [(i, 0, 0) for i in range(40)]
     points, triangles = voxel_surface(bar, 3)
     # Arc-length parametrization of the parabola, so that the bar's sections stay evenly spaced.
-    xs = np.linspace(-1.5, 1.5, 4001)
+    xs = np.linspace(-2.5, 2.5, 4001)
     ds = np.sqrt(1.0 + xs ** 2)
     arc = np.concatenate([[0.0], np.cumsum(0.5 * (ds[1:] + ds[:-1]) * np.diff(xs))])
     length = arc[-1]
     width = 0.4
-    t = points[:, 0] / 30.0 * length
+    t = points[:, 0] / 40.0 * length
     x = np.interp(t, arc, xs)
     tangent = np.stack([np.ones_like(x), x, np.zeros_like(x)], axis=1)
     tangent /= np.linalg.norm(tangent, axis=1)[:, None]

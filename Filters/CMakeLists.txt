@@ -1,5 +1,6 @@
 set(classes
   vtkCurveSkeleton
+  vtkGHBECVTPolycube
   vtkSLOSegmentation)
 set(private_headers
   vtkPolycubeHexSurface.h)

@@ -4,7 +4,11 @@ add_library(PolycubeHexCore STATIC
   BoundaryEnhancedCVT.cxx
   Curvature.cxx
   KMedoids.cxx
+  LabelSpace.cxx
   MeanCurvatureSkeleton.cxx
+  Polycube.cxx
+  PolycubeDeformation.cxx
+  PolycubeLabeling.cxx
   SecondaryLaplacian.cxx
   SegmentConnectivity.cxx
   SLOSegmentation.cxx

@@ -1,0 +1,63 @@
+/**
+ * @file Polycube.h
+ * @brief A valid polycube from a closed surface, automatically: gHBECVT (or HBECVT) labeling in label space,
+ * repair, and the deformation check, iterated until valid or a bound (the paper's §3, with the repair our own
+ * pipeline needs instead of hand edits).
+ *
+ * Loop: label by the CVT (PolycubeLabeling.h); then up to MaxRepairIterations times: repair the labeling, check
+ * the conditions, deform (PolycubeDeformation.h); stop when the labeling is valid and no deformed triangle is
+ * flipped; otherwise the flipped triangles take the label of their deformed normal and the loop goes on.
+ * With pre-segments, each segment is labelled by its own CVT (boundary term inside the segment only) and the
+ * labels are joined before the repair.
+ */
+#ifndef PolycubeHex_Polycube_h
+#define PolycubeHex_Polycube_h
+
+#include "Progress.h"
+#include "TriangleMesh.h"
+
+#include <Eigen/Dense>
+
+#include <string>
+#include <vector>
+
+namespace polycubehex
+{
+
+struct PolycubeParameters
+{
+  double Lambda = 0.4;            ///< λ of Eq. (3) with the full normal distance (the authors' 0.1 on halved distances)
+  int RingSize = 2;               ///< ω of the triangle neighbourhoods
+  double Tolerance = 1e-4;
+  int MaxIterations = 100;
+  double MinimumChartArea = 0.002; ///< fraction of the total area
+  int MaxRepairIterations = 10;
+};
+
+struct PolycubeResult
+{
+  std::vector<int> Labels; ///< 0..5 = +X, −X, +Y, −Y, +Z, −Z
+  std::vector<int> Charts;
+  std::vector<char> IsCorner;
+  std::vector<Vec3> Coordinates; ///< the polycube surface
+  int NumberOfCharts = 0;
+  int NumberOfCorners = 0;
+  int FlippedTriangles = 0;
+  int Iterations = 0; ///< repair iterations used
+  int CVTIterations = 0;
+  int CVTCharts = 0;  ///< charts of the CVT labeling, before the repair
+  int CVTCorners = 0; ///< corners of the CVT labeling, before the repair
+  bool Valid = false;
+  std::vector<std::string> InvalidReasons;
+};
+
+/**
+ * @param labelSpace per-triangle rotation into label space (LabelSpace.h); empty for HBECVT (world axes).
+ * @param segments per-triangle pre-segment (e.g. vtkSLOSegmentation's cell SegmentId); empty for none.
+ */
+PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eigen::Matrix3d>& labelSpace,
+  const std::vector<int>& segments, const PolycubeParameters& parameters, const ProgressCallback& progress = {});
+
+} // namespace polycubehex
+
+#endif

@@ -1,0 +1,174 @@
+#include "PolycubeDeformation.h"
+
+#include "PolycubeLabeling.h"
+
+#include <Eigen/SVD>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <numeric>
+
+namespace polycubehex
+{
+
+namespace
+{
+constexpr int ArapIterations = 10;
+}
+
+PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& topology,
+  const std::vector<int>& labels, const std::vector<Eigen::Matrix3d>& labelSpace)
+{
+  const int np = mesh.NumberOfPoints();
+  const int nt = mesh.NumberOfTriangles();
+  PolycubeSurface result;
+  result.Coordinates.assign(np, { 0.0, 0.0, 0.0 });
+  auto rotation = [&](int t) { return labelSpace.empty() ? Eigen::Matrix3d::Identity() : labelSpace[t]; };
+  result.Solved = true;
+
+  // Per axis: one unknown per chart plane (union-find over the vertices of ±d triangles) or free vertex, and
+  // the factorized normal equations of the edge fit, which do not change between iterations.
+  std::vector<int> unknown[3];
+  int count[3] = { 0, 0, 0 };
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver[3];
+  for (int d = 0; d < 3; ++d)
+  {
+    std::vector<int> parent(np);
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&](int x) {
+      while (parent[x] != x)
+      {
+        x = parent[x] = parent[parent[x]];
+      }
+      return x;
+    };
+    for (int t = 0; t < nt; ++t)
+    {
+      if (labels[t] / 2 == d)
+      {
+        const Triangle& tri = mesh.Triangles[t];
+        parent[find(tri[1])] = find(tri[0]);
+        parent[find(tri[2])] = find(tri[0]);
+      }
+    }
+    unknown[d].assign(np, -1);
+    std::vector<int> ofRoot(np, -1);
+    for (int v = 0; v < np; ++v)
+    {
+      const int root = find(v);
+      if (ofRoot[root] < 0)
+      {
+        ofRoot[root] = count[d]++;
+      }
+      unknown[d][v] = ofRoot[root];
+    }
+    std::vector<Eigen::Triplet<double>> triplets;
+    for (int t = 0; t < nt; ++t)
+    {
+      const Triangle& tri = mesh.Triangles[t];
+      for (int k = 0; k < 3; ++k)
+      {
+        const int a = unknown[d][tri[k]], b = unknown[d][tri[(k + 1) % 3]];
+        if (a != b)
+        {
+          triplets.emplace_back(a, a, 1.0);
+          triplets.emplace_back(b, b, 1.0);
+          triplets.emplace_back(a, b, -1.0);
+          triplets.emplace_back(b, a, -1.0);
+        }
+      }
+    }
+    // Vertex 0 pinned softly: the system is otherwise defined up to a shift.
+    triplets.emplace_back(unknown[d][0], unknown[d][0], 1e-6);
+    Eigen::SparseMatrix<double> system(count[d], count[d]);
+    system.setFromTriplets(triplets.begin(), triplets.end());
+    solver[d].compute(system);
+    if (solver[d].info() != Eigen::Success)
+    {
+      result.Solved = false;
+      return result;
+    }
+  }
+
+  // Target edge vectors: first the label-space edges L_T e; then, as-rigid-as-possible, each triangle's edges
+  // rotated by the rotation that best maps them onto the current deformed triangle (Procrustes), which lets
+  // the charts' neighbourhoods bend instead of folding.
+  auto edge = [&](const std::vector<Vec3>& p, int i, int j) {
+    return Eigen::Vector3d(p[j][0] - p[i][0], p[j][1] - p[i][1], p[j][2] - p[i][2]);
+  };
+  std::vector<Eigen::Matrix3d> targetRotation(nt);
+  for (int t = 0; t < nt; ++t)
+  {
+    targetRotation[t] = rotation(t);
+  }
+  const Eigen::Vector3d p0(mesh.Points[0][0], mesh.Points[0][1], mesh.Points[0][2]);
+  const Eigen::Vector3d pinned = rotation(topology.GetVertexTriangles().RowBegin(0)[0]) * p0;
+  for (int iteration = 0; iteration <= ArapIterations; ++iteration)
+  {
+    if (iteration > 0)
+    {
+      for (int t = 0; t < nt; ++t)
+      {
+        const Triangle& tri = mesh.Triangles[t];
+        Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+        for (int k = 0; k < 3; ++k)
+        {
+          covariance += edge(mesh.Points, tri[k], tri[(k + 1) % 3]) *
+            edge(result.Coordinates, tri[k], tri[(k + 1) % 3]).transpose();
+        }
+        Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
+        Eigen::Matrix3d r = svd.matrixV() * svd.matrixU().transpose();
+        if (r.determinant() < 0.0)
+        {
+          Eigen::Matrix3d v = svd.matrixV();
+          v.col(2) *= -1.0;
+          r = v * svd.matrixU().transpose();
+        }
+        targetRotation[t] = r;
+      }
+    }
+    for (int d = 0; d < 3; ++d)
+    {
+      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(count[d]);
+      for (int t = 0; t < nt; ++t)
+      {
+        const Triangle& tri = mesh.Triangles[t];
+        for (int k = 0; k < 3; ++k)
+        {
+          const int i = tri[k], j = tri[(k + 1) % 3];
+          const int a = unknown[d][i], b = unknown[d][j];
+          if (a != b)
+          {
+            const double target = (targetRotation[t] * edge(mesh.Points, i, j))[d];
+            rhs[a] -= target;
+            rhs[b] += target;
+          }
+        }
+      }
+      rhs[unknown[d][0]] += 1e-6 * pinned[d];
+      const Eigen::VectorXd x = solver[d].solve(rhs);
+      for (int v = 0; v < np; ++v)
+      {
+        result.Coordinates[v][d] = x[unknown[d][v]];
+      }
+    }
+  }
+
+  auto point = [&](int v) {
+    return Eigen::Vector3d(result.Coordinates[v][0], result.Coordinates[v][1], result.Coordinates[v][2]);
+  };
+  const double diagonal = BoundingBoxDiagonal(result.Coordinates);
+  std::vector<Eigen::Vector3d> normal(nt);
+  for (int t = 0; t < nt; ++t)
+  {
+    const Triangle& tri = mesh.Triangles[t];
+    normal[t] = (point(tri[1]) - point(tri[0])).cross(point(tri[2]) - point(tri[0]));
+    if (!(normal[t].dot(LabelDirection(labels[t])) > 1e-12 * diagonal * diagonal))
+    {
+      ++result.FlippedTriangles;
+    }
+  }
+  return result;
+}
+
+} // namespace polycubehex

@@ -1,0 +1,44 @@
+/**
+ * @file PolycubeDeformation.h
+ * @brief The polycube surface: the labeled surface deformed so that every chart becomes an axis-aligned plane.
+ *
+ * Per axis d separately (Gregson et al. 2011; Evocube's fast check): the vertices of all triangles labelled ±d
+ * are grouped by union-find, one unknown per group (the chart's plane d = const); every other vertex keeps
+ * its own unknown; the d-coordinates are the sparse least-squares fit of every triangle's edges to target
+ * edge vectors — first L_T e, the triangle's edges rotated into label space (LabelSpace.h; the identity for
+ * HBECVT, which straightens nothing), then for a few as-rigid-as-possible iterations R_T e with R_T the rotation
+ * that best maps the triangle onto its current deformed self (Procrustes) — solved by SimplicialLDLT on the
+ * normal equations (factorized once per axis), with vertex 0 pinned softly to fix the translation.
+ *
+ * Check (Evocube's): a deformed triangle is flipped when its normal does not point along its label; zero area
+ * counts as flipped. Zero flips means every chart keeps its orientation, so that the planes are in a usable
+ * order.
+ */
+#ifndef PolycubeHex_PolycubeDeformation_h
+#define PolycubeHex_PolycubeDeformation_h
+
+#include "TriangleMesh.h"
+
+#include <Eigen/Dense>
+
+#include <vector>
+
+namespace polycubehex
+{
+
+struct PolycubeSurface
+{
+  std::vector<Vec3> Coordinates; ///< every vertex on the polycube
+  int FlippedTriangles = 0;
+  bool Solved = false;
+};
+
+/**
+ * @param labelSpace rotation of each triangle into label space (empty: identity everywhere).
+ */
+PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& topology,
+  const std::vector<int>& labels, const std::vector<Eigen::Matrix3d>& labelSpace);
+
+} // namespace polycubehex
+
+#endif

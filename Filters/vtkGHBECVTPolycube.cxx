@@ -1,0 +1,265 @@
+#include "vtkGHBECVTPolycube.h"
+
+#include "LabelSpace.h"
+#include "Polycube.h"
+#include "SkeletonFrames.h"
+#include "SkeletonGraph.h"
+#include "vtkCurveSkeleton.h"
+#include "vtkPolycubeHexSurface.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCharArray.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <exception>
+
+vtkStandardNewMacro(vtkGHBECVTPolycube);
+
+namespace
+{
+// The skeleton graph and frames of a vtkCurveSkeleton output 0; an empty message when it is one.
+std::string ReadSkeleton(vtkPolyData* skeleton, polycubehex::SkeletonGraph& graph, polycubehex::SkeletonFrames& frames,
+  std::vector<double>& radius)
+{
+  if (!skeleton || skeleton->GetNumberOfPoints() == 0)
+  {
+    return "it has no points";
+  }
+  vtkDataArray* arrays[3] = { skeleton->GetPointData()->GetArray("Tangent"),
+    skeleton->GetPointData()->GetArray("FrameU"), skeleton->GetPointData()->GetArray("FrameV") };
+  for (vtkDataArray* a : arrays)
+  {
+    if (!a || a->GetNumberOfComponents() != 3)
+    {
+      return "it lacks the 3-component point arrays Tangent, FrameU and FrameV";
+    }
+  }
+  vtkDataArray* radii = skeleton->GetPointData()->GetArray("Radius");
+  if (!radii)
+  {
+    return "it lacks the point array Radius";
+  }
+  if (skeleton->GetNumberOfPolys() + skeleton->GetNumberOfStrips() > 0)
+  {
+    return "it has surface cells (a skeleton has lines only)";
+  }
+  const vtkIdType n = skeleton->GetNumberOfPoints();
+  graph.Points.resize(n);
+  frames.Tangent.resize(n);
+  frames.U.resize(n);
+  frames.V.resize(n);
+  radius.resize(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    radius[i] = radii->GetTuple1(i);
+    skeleton->GetPoint(i, graph.Points[i].data());
+    arrays[0]->GetTuple(i, frames.Tangent[i].data());
+    arrays[1]->GetTuple(i, frames.U[i].data());
+    arrays[2]->GetTuple(i, frames.V[i].data());
+  }
+  vtkNew<vtkIdList> ids;
+  vtkCellArray* lines = skeleton->GetLines();
+  for (vtkIdType c = 0; lines && c < lines->GetNumberOfCells(); ++c)
+  {
+    lines->GetCellAtId(c, ids);
+    for (vtkIdType k = 0; k + 1 < ids->GetNumberOfIds(); ++k)
+    {
+      const int a = static_cast<int>(ids->GetId(k)), b = static_cast<int>(ids->GetId(k + 1));
+      graph.Edges.push_back({ std::min(a, b), std::max(a, b) });
+    }
+  }
+  return "";
+}
+
+} // namespace
+
+vtkGHBECVTPolycube::vtkGHBECVTPolycube()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
+}
+
+int vtkGHBECVTPolycube::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+int vtkGHBECVTPolycube::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* skeletonInput = vtkPolyData::GetData(inputVector[1], 0);
+  vtkPolyData* labeled = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* polycube = vtkPolyData::GetData(outputVector, 1);
+
+  polycubehex::CheckedSurface surface;
+  if (!polycubehex::ExtractCheckedSurface(this, input, surface))
+  {
+    return 0;
+  }
+  const polycubehex::TriangleMesh& mesh = surface.Mesh;
+  const int nt = mesh.NumberOfTriangles();
+
+  std::vector<Eigen::Matrix3d> labelSpace;
+  if (this->UseCurveSkeleton)
+  {
+    vtkSmartPointer<vtkPolyData> skeleton = skeletonInput;
+    vtkSmartPointer<vtkDataArray> triangleSkeleton = surface.Cells->GetCellData()->GetArray("SkeletonPointId");
+    if (!skeleton)
+    {
+      vtkNew<vtkPolyData> clean;
+      polycubehex::BuildSurfaceOutput(input, surface, clean);
+      vtkNew<vtkCurveSkeleton> skeletonizer;
+      skeletonizer->SetInputData(clean);
+      skeletonizer->Update();
+      skeleton = skeletonizer->GetOutput(0);
+      triangleSkeleton = skeletonizer->GetOutput(1)->GetCellData()->GetArray("SkeletonPointId");
+      if (skeleton->GetNumberOfPoints() == 0 || !triangleSkeleton)
+      {
+        vtkErrorMacro("The curve skeleton of the input could not be computed.");
+        return 0;
+      }
+    }
+    polycubehex::SkeletonGraph graph;
+    polycubehex::SkeletonFrames frames;
+    std::vector<double> radius;
+    const std::string problem = ReadSkeleton(skeleton, graph, frames, radius);
+    if (!problem.empty())
+    {
+      vtkErrorMacro("Input port 1 is not a curve skeleton (output 0 of vtkCurveSkeleton): " << problem << ".");
+      return 0;
+    }
+    if (!triangleSkeleton || triangleSkeleton->GetNumberOfTuples() != nt)
+    {
+      vtkErrorMacro("With a skeleton on input port 1, input port 0 needs the cell data SkeletonPointId: connect "
+                    "output 1 of the same vtkCurveSkeleton to input port 0.");
+      return 0;
+    }
+    std::vector<int> skeletonPoint(nt);
+    for (int t = 0; t < nt; ++t)
+    {
+      skeletonPoint[t] = static_cast<int>(triangleSkeleton->GetTuple1(t));
+      if (skeletonPoint[t] < 0 || skeletonPoint[t] >= graph.NumberOfPoints())
+      {
+        vtkErrorMacro("SkeletonPointId " << skeletonPoint[t] << " of triangle " << t
+                                         << " refers to no point of the skeleton on input port 1.");
+        return 0;
+      }
+    }
+    const std::vector<Eigen::Matrix3d> pointSpace = polycubehex::SkeletonLabelSpace(mesh, skeletonPoint, graph, frames, radius);
+    labelSpace.resize(nt);
+    for (int t = 0; t < nt; ++t)
+    {
+      labelSpace[t] = pointSpace[skeletonPoint[t]];
+    }
+  }
+  this->UpdateProgress(0.2);
+
+  std::vector<int> segments;
+  if (this->UsePreSegmentation)
+  {
+    vtkDataArray* ids = surface.Cells->GetCellData()->GetArray("SegmentId");
+    if (!ids || ids->GetNumberOfTuples() != nt)
+    {
+      vtkErrorMacro("UsePreSegmentation is on but the input has no cell data SegmentId (from vtkSLOSegmentation).");
+      return 0;
+    }
+    segments.resize(nt);
+    for (int t = 0; t < nt; ++t)
+    {
+      segments[t] = static_cast<int>(ids->GetTuple1(t));
+    }
+  }
+
+  polycubehex::PolycubeParameters parameters;
+  parameters.Lambda = this->Lambda;
+  parameters.RingSize = this->RingSize;
+  parameters.Tolerance = this->Tolerance;
+  parameters.MaxIterations = this->MaxIterations;
+  parameters.MinimumChartArea = this->MinimumChartArea;
+  parameters.MaxRepairIterations = this->MaxRepairIterations;
+  polycubehex::PolycubeResult result;
+  try
+  {
+    result = polycubehex::ConstructPolycube(
+      mesh, labelSpace, segments, parameters, [this](double f) { this->UpdateProgress(0.2 + 0.8 * f); });
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Polycube construction failed: " << e.what());
+    return 0;
+  }
+
+  polycubehex::BuildSurfaceOutput(input, surface, labeled);
+  polycubehex::AddArray<vtkIntArray>(labeled->GetCellData(), "PolycubeLabel", result.Labels);
+  polycubehex::AddArray<vtkIntArray>(labeled->GetCellData(), "ChartId", result.Charts);
+  labeled->GetCellData()->SetActiveScalars("PolycubeLabel");
+  polycubehex::AddVectors(labeled->GetPointData(), "PolycubeCoordinates", result.Coordinates);
+  polycubehex::AddArray<vtkCharArray>(labeled->GetPointData(), "IsCorner", result.IsCorner);
+  vtkFieldData* field = labeled->GetFieldData();
+  polycubehex::AddFieldValue(field, "NumberOfCharts", result.NumberOfCharts);
+  polycubehex::AddFieldValue(field, "NumberOfCorners", result.NumberOfCorners);
+  polycubehex::AddFieldValue(field, "PolycubeValid", result.Valid ? 1 : 0);
+  polycubehex::AddFieldValue(field, "FlippedTriangles", result.FlippedTriangles);
+  polycubehex::AddFieldValue(field, "Iterations", result.Iterations);
+  polycubehex::AddFieldValue(field, "CVTNumberOfCharts", result.CVTCharts);
+  polycubehex::AddFieldValue(field, "CVTNumberOfCorners", result.CVTCorners);
+  vtkNew<vtkStringArray> reasons;
+  reasons->SetName("InvalidReasons");
+  for (const std::string& r : result.InvalidReasons)
+  {
+    reasons->InsertNextValue(r);
+  }
+  field->AddArray(reasons);
+
+  polycube->ShallowCopy(labeled);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(mesh.NumberOfPoints());
+  for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    points->SetPoint(v, result.Coordinates[v].data());
+  }
+  polycube->SetPoints(points);
+  if (!result.Valid)
+  {
+    std::string all;
+    for (const std::string& r : result.InvalidReasons)
+    {
+      all += (all.empty() ? "" : "; ") + r;
+    }
+    vtkWarningMacro("No valid polycube after " << result.Iterations << " repair iterations: " << all << ".");
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkGHBECVTPolycube::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "UseCurveSkeleton: " << (this->UseCurveSkeleton ? "On" : "Off") << "\n";
+  os << indent << "UsePreSegmentation: " << (this->UsePreSegmentation ? "On" : "Off") << "\n";
+  os << indent << "Lambda: " << this->Lambda << "\n";
+  os << indent << "RingSize: " << this->RingSize << "\n";
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  os << indent << "MinimumChartArea: " << this->MinimumChartArea << "\n";
+  os << indent << "MaxRepairIterations: " << this->MaxRepairIterations << "\n";
+}

@@ -1,0 +1,115 @@
+/**
+ * @class   vtkGHBECVTPolycube
+ * @brief   Automatic polycube of a closed surface by a generalized harmonic boundary-enhanced CVT (gHBECVT).
+ *
+ * vtkGHBECVTPolycube labels every triangle with one of the six directions +X, −X, +Y, −Y, +Z, −Z by the CVT of
+ * the paper's Eq. (3) on triangle normals, each rotated into the local frame of its curve-skeleton point
+ * (gHBECVT; without the skeleton, world normals: HBECVT), with a boundary-enhanced term over ω-ring triangle
+ * neighbourhoods. The labeling is then repaired automatically into a valid polycube labeling (no chart beside
+ * its opposite, at least 4 neighbours per chart, valid corners, no tiny charts or spikes) and checked by
+ * deforming the surface into the polycube, every chart onto an axis-aligned plane, until no triangle flips.
+ *
+ * Input port 0: a closed triangle surface; it may carry cell data `SegmentId` (vtkSLOSegmentation, used with
+ * UsePreSegmentation) and `SkeletonPointId` (output 1 of vtkCurveSkeleton). Input port 1 (optional): a skeleton
+ * (output 0 of vtkCurveSkeleton, with `Tangent`, `FrameU`, `FrameV`); with UseCurveSkeleton on and nothing
+ * connected, the skeleton is computed with vtkCurveSkeleton's defaults.
+ *
+ * Output port 0 "Labeled Surface": the input with cell data `PolycubeLabel` (0..5 = +X, −X, +Y, −Y, +Z, −Z, in the
+ * polycube's own axes) and `ChartId`, point data `PolycubeCoordinates` and `IsCorner`, field data
+ * `NumberOfCharts`, `NumberOfCorners`, `PolycubeValid`, `FlippedTriangles`, `InvalidReasons`, `Iterations`.
+ * Output port 1 "Polycube": the same triangles at `PolycubeCoordinates`, with the same cell data.
+ *
+ * Preconditions: those of vtkCurveSkeleton (closed, manifold, one component; repaired or reported by the
+ * shared input check).
+ */
+#ifndef vtkGHBECVTPolycube_h
+#define vtkGHBECVTPolycube_h
+
+#include "PolycubeHexFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class POLYCUBEHEXFILTERS_EXPORT vtkGHBECVTPolycube : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkGHBECVTPolycube* New();
+  vtkTypeMacro(vtkGHBECVTPolycube, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Connects the skeleton (output 0 of vtkCurveSkeleton) to input port 1.
+  void SetSkeletonConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
+  ///@{
+  /** Rotate normals into the skeleton's local frames (gHBECVT); off: world normals (HBECVT). Default on. */
+  vtkSetMacro(UseCurveSkeleton, bool);
+  vtkGetMacro(UseCurveSkeleton, bool);
+  vtkBooleanMacro(UseCurveSkeleton, bool);
+  ///@}
+
+  ///@{
+  /** Label each cell SegmentId part of the input by its own CVT, then join them (the paper's §4). Default off. */
+  vtkSetMacro(UsePreSegmentation, bool);
+  vtkGetMacro(UsePreSegmentation, bool);
+  vtkBooleanMacro(UsePreSegmentation, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Weight λ of the boundary-enhanced term against the squared normal distance ‖n − c‖² (in [0, 4]). The
+   * default 0.4 equals the authors' 0.1 on halved distances.
+   */
+  vtkSetClampMacro(Lambda, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Lambda, double);
+  ///@}
+
+  ///@{
+  /** Size ω, in rings of triangles sharing a vertex, of the neighbourhood of the boundary term. Default 2. */
+  vtkSetClampMacro(RingSize, int, 1, 20);
+  vtkGetMacro(RingSize, int);
+  ///@}
+
+  ///@{
+  /** The CVT stops when the relative change of its energy falls below this. Default 1e-4. */
+  vtkSetClampMacro(Tolerance, double, 0.0, 1.0);
+  vtkGetMacro(Tolerance, double);
+  ///@}
+
+  ///@{
+  /** Upper bound on the CVT iterations. Default 100. */
+  vtkSetClampMacro(MaxIterations, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MaxIterations, int);
+  ///@}
+
+  ///@{
+  /** Charts smaller than this fraction of the area are merged away by the repair. Default 0.002. */
+  vtkSetClampMacro(MinimumChartArea, double, 0.0, 1.0);
+  vtkGetMacro(MinimumChartArea, double);
+  ///@}
+
+  ///@{
+  /** Upper bound on repair-and-deform iterations. Default 10. */
+  vtkSetClampMacro(MaxRepairIterations, int, 1, 1000);
+  vtkGetMacro(MaxRepairIterations, int);
+  ///@}
+
+protected:
+  vtkGHBECVTPolycube();
+  ~vtkGHBECVTPolycube() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  bool UseCurveSkeleton = true;
+  bool UsePreSegmentation = false;
+  double Lambda = 0.4;
+  int RingSize = 2;
+  double Tolerance = 1e-4;
+  int MaxIterations = 100;
+  double MinimumChartArea = 0.002;
+  int MaxRepairIterations = 10;
+
+private:
+  vtkGHBECVTPolycube(const vtkGHBECVTPolycube&) = delete;
+  void operator=(const vtkGHBECVTPolycube&) = delete;
+};
+
+#endif
