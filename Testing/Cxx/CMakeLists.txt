@@ -36,3 +36,4 @@ polycubehex_filter_test(TestSLOSegmentation ARGS "${data_dir}")
 polycubehex_filter_test(TestSLOSegmentationImage
   ARGS "${data_dir}" -V "${baseline_dir}/TestSLOSegmentationImage.png" -T "${temporary_dir}")
 set_tests_properties(Filters.TestSLOSegmentationImage PROPERTIES LABELS rendering)
+polycubehex_filter_test(TestGHBECVTPolycube ARGS "${data_dir}")

@@ -1,0 +1,281 @@
+// vtkGHBECVTPolycube on the Data models: charts, corners and validity with known answers, the paper's
+// HBECVT / gHBECVT comparison on the parabola (also after rigid motions and scalings), λ, determinism, errors.
+#include "FilterTesting.h"
+#include "vtkCurveSkeleton.h"
+#include "vtkGHBECVTPolycube.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkExecutive.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkMath.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkSphereSource.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <random>
+#include <set>
+
+namespace
+{
+struct Polycube
+{
+  int Charts = -1, Corners = -1, Valid = -1, Flipped = -1, CVTCorners = -1;
+  std::vector<int> Labels;
+  vtkSmartPointer<vtkPolyData> Labeled, Surface;
+};
+
+int Field(vtkPolyData* data, const char* name)
+{
+  vtkDataArray* a = data->GetFieldData()->GetArray(name);
+  return a ? static_cast<int>(a->GetTuple1(0)) : -1;
+}
+
+Polycube Build(vtkPolyData* input, bool skeleton, double lambda = 0.4)
+{
+  vtkNew<vtkGHBECVTPolycube> filter;
+  filter->SetInputData(input);
+  filter->SetUseCurveSkeleton(skeleton);
+  filter->SetLambda(lambda);
+  filter->Update();
+  Polycube p;
+  p.Labeled = filter->GetOutput(0);
+  p.Surface = filter->GetOutput(1);
+  p.Charts = Field(p.Labeled, "NumberOfCharts");
+  p.Corners = Field(p.Labeled, "NumberOfCorners");
+  p.Valid = Field(p.Labeled, "PolycubeValid");
+  p.Flipped = Field(p.Labeled, "FlippedTriangles");
+  p.CVTCorners = Field(p.Labeled, "CVTNumberOfCorners");
+  if (vtkDataArray* labels = p.Labeled->GetCellData()->GetArray("PolycubeLabel"))
+  {
+    for (vtkIdType t = 0; t < labels->GetNumberOfTuples(); ++t)
+    {
+      p.Labels.push_back(static_cast<int>(labels->GetTuple1(t)));
+    }
+  }
+  return p;
+}
+
+vtkSmartPointer<vtkPolyData> Transformed(vtkPolyData* input, const std::function<void(vtkTransform*)>& make)
+{
+  vtkNew<vtkTransform> transform;
+  make(transform);
+  vtkNew<vtkTransformPolyDataFilter> filter;
+  filter->SetInputData(input);
+  filter->SetTransform(transform);
+  filter->Update();
+  return filter->GetOutput();
+}
+
+// Deterministic random rotations (raw mt19937 output).
+void RandomRotation(std::mt19937& random, vtkTransform* transform)
+{
+  const double u = random() / 4294967296.0, v = random() / 4294967296.0, w = random() / 4294967296.0;
+  transform->RotateWXYZ(360.0 * u, std::cos(2 * vtkMath::Pi() * v), std::sin(2 * vtkMath::Pi() * v), 2.0 * w - 1.0);
+}
+
+// Every polycube vertex on one of the six faces of its bounding box: the polycube is a single box.
+bool IsSingleBox(vtkPolyData* surface)
+{
+  double b[6];
+  surface->GetBounds(b);
+  const double tolerance = 1e-6 * std::sqrt(surface->GetLength() * surface->GetLength());
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    surface->GetPoint(i, p);
+    bool onFace = false;
+    for (int c = 0; c < 3; ++c)
+    {
+      onFace = onFace || std::fabs(p[c] - b[2 * c]) < tolerance || std::fabs(p[c] - b[2 * c + 1]) < tolerance;
+    }
+    if (!onFace)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+void Expect(const Polycube& p, const std::string& what, int charts, int corners)
+{
+  std::cout << what << ": " << p.Charts << " charts, " << p.Corners << " corners, valid " << p.Valid << ", "
+            << p.Flipped << " flipped\n";
+  CHECK_EQUAL(p.Charts, charts);
+  CHECK_EQUAL(p.Corners, corners);
+  CHECK_EQUAL(p.Valid, 1);
+  CHECK_EQUAL(p.Flipped, 0);
+}
+
+void TestBoxes(const std::string& data)
+{
+  std::mt19937 random(2026);
+  auto box = filtertesting::ReadSurface(data + "/box.vtp");
+  auto lBlock = filtertesting::ReadSurface(data + "/l_block.vtp");
+  Expect(Build(box, true), "box", 6, 8);
+  Expect(Build(box, false), "box, HBECVT", 6, 8);
+  Expect(Build(lBlock, true), "l_block", 8, 12);
+  Expect(Build(lBlock, false), "l_block, HBECVT", 8, 12);
+  for (int k = 0; k < 2; ++k)
+  {
+    Expect(Build(Transformed(box, [&](vtkTransform* t) { RandomRotation(random, t); }), true), "rotated box", 6, 8);
+    Expect(Build(Transformed(lBlock, [&](vtkTransform* t) { RandomRotation(random, t); }), true), "rotated l_block", 8, 12);
+  }
+}
+
+void TestParabola(const std::string& data)
+{
+  auto parabola = filtertesting::ReadSurface(data + "/parabola.vtp");
+  // HBECVT labels in world axes: the bent tube becomes a U-shaped prism, 16 corners or more.
+  const Polycube hbecvt = Build(parabola, false);
+  std::cout << "parabola, HBECVT: " << hbecvt.CVTCorners << " corners of the CVT labeling, " << hbecvt.Corners
+            << " after repair\n";
+  CHECK(hbecvt.CVTCorners >= 16);
+  CHECK(hbecvt.Corners >= 16);
+  // gHBECVT straightens it: one box.
+  const Polycube ghbecvt = Build(parabola, true);
+  Expect(ghbecvt, "parabola, gHBECVT", 6, 8);
+  CHECK(IsSingleBox(ghbecvt.Surface));
+  // Insensitive to pose and scale.
+  std::mt19937 random(7);
+  for (int k = 0; k < 5; ++k)
+  {
+    auto moved = Transformed(parabola, [&](vtkTransform* t) {
+      t->Translate(10.0 * (random() / 4294967296.0 - 0.5), 3.0, -2.0);
+      RandomRotation(random, t);
+    });
+    const Polycube p = Build(moved, true);
+    Expect(p, "parabola, gHBECVT, rigid motion " + std::to_string(k + 1), 6, 8);
+    CHECK(IsSingleBox(p.Surface));
+  }
+  for (double scale : { 1e-3, 1e3 })
+  {
+    const Polycube p = Build(Transformed(parabola, [&](vtkTransform* t) { t->Scale(scale, scale, scale); }), true);
+    Expect(p, "parabola, gHBECVT, scaled by " + std::to_string(scale), 6, 8);
+  }
+}
+
+double LabelBoundaryLength(const Polycube& p)
+{
+  double length = 0.0;
+  std::map<std::pair<vtkIdType, vtkIdType>, int> first;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < p.Labeled->GetNumberOfCells(); ++c)
+  {
+    p.Labeled->GetCellPoints(c, ids);
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = std::min(ids->GetId(k), ids->GetId((k + 1) % 3));
+      const vtkIdType b = std::max(ids->GetId(k), ids->GetId((k + 1) % 3));
+      auto found = first.find({ a, b });
+      if (found == first.end())
+      {
+        first[{ a, b }] = p.Labels[c];
+      }
+      else if (found->second != p.Labels[c])
+      {
+        double x[3], y[3];
+        p.Labeled->GetPoint(a, x);
+        p.Labeled->GetPoint(b, y);
+        length += std::sqrt(vtkMath::Distance2BetweenPoints(x, y));
+      }
+    }
+  }
+  return length;
+}
+
+void TestLambda()
+{
+  // A sphere with radial noise: the boundary term shortens the chart boundaries as λ grows from 0.
+  vtkNew<vtkSphereSource> source;
+  source->SetThetaResolution(80);
+  source->SetPhiResolution(60);
+  source->Update();
+  vtkNew<vtkPolyData> noisy;
+  noisy->DeepCopy(source->GetOutput());
+  std::mt19937 random(3);
+  for (vtkIdType i = 0; i < noisy->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    noisy->GetPoint(i, p);
+    const double s = 1.0 + 0.02 * (random() / 4294967296.0 - 0.5);
+    noisy->GetPoints()->SetPoint(i, p[0] * s, p[1] * s, p[2] * s);
+  }
+  double previous = 1e300;
+  const double lambdas[] = { 0.0, 0.2, 0.4, 0.8 };
+  double first = 0.0, last = 0.0;
+  for (double lambda : lambdas)
+  {
+    const double length = LabelBoundaryLength(Build(noisy, false, lambda));
+    std::cout << "noisy sphere, lambda " << lambda << ": chart boundary length " << length << "\n";
+    CHECK(length <= previous * 1.001);
+    previous = length;
+    (lambda == 0.0 ? first : last) = length;
+  }
+  CHECK(last < first);
+}
+
+void TestDeterminismAndErrors(const std::string& data)
+{
+  auto lBlock = filtertesting::ReadSurface(data + "/l_block.vtp");
+  CHECK(Build(lBlock, true).Labels == Build(lBlock, true).Labels);
+
+  // A surface on input port 1 is not a skeleton.
+  vtkNew<vtkSphereSource> sphere;
+  vtkNew<vtkGHBECVTPolycube> filter;
+  vtkNew<filtertesting::MessageCatcher> messages;
+  messages->Watch(filter);
+  filter->SetInputData(lBlock);
+  filter->SetSkeletonConnection(sphere->GetOutputPort());
+  CHECK(filter->GetExecutive()->Update() == 0);
+  CHECK(messages->ErrorMentions("Input port 1 is not a curve skeleton"));
+  CHECK_EQUAL(filter->GetOutput(0)->GetNumberOfPoints(), vtkIdType(0));
+
+  // A skeleton on port 1 with a surface that lacks SkeletonPointId.
+  vtkNew<vtkCurveSkeleton> skeleton;
+  skeleton->SetInputData(lBlock);
+  vtkNew<vtkGHBECVTPolycube> second;
+  vtkNew<filtertesting::MessageCatcher> secondMessages;
+  secondMessages->Watch(second);
+  second->SetInputData(lBlock);
+  second->SetSkeletonConnection(skeleton->GetOutputPort(0));
+  CHECK(second->GetExecutive()->Update() == 0);
+  CHECK(secondMessages->ErrorMentions("needs the cell data SkeletonPointId"));
+
+  // Skeleton and surface from the same vtkCurveSkeleton: the same result as the internal skeleton.
+  vtkNew<vtkGHBECVTPolycube> third;
+  third->SetInputConnection(0, skeleton->GetOutputPort(1));
+  third->SetSkeletonConnection(skeleton->GetOutputPort(0));
+  third->Update();
+  CHECK_EQUAL(Field(third->GetOutput(0), "NumberOfCorners"), 12);
+
+  // The shared input check.
+  vtkNew<vtkPolyData> empty;
+  vtkNew<vtkGHBECVTPolycube> fourth;
+  vtkNew<filtertesting::MessageCatcher> fourthMessages;
+  fourthMessages->Watch(fourth);
+  fourth->SetInputData(empty);
+  CHECK(fourth->GetExecutive()->Update() == 0);
+  CHECK(fourthMessages->ErrorMentions("the input is empty"));
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    return 1;
+  }
+  const std::string data = argv[1];
+  TestBoxes(data);
+  TestParabola(data);
+  TestLambda();
+  TestDeterminismAndErrors(data);
+  return testharness::Finish("TestGHBECVTPolycube");
+}
