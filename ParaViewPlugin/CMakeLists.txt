@@ -9,4 +9,5 @@ paraview_add_plugin(PolycubeHex
   XML_DOCUMENTATION OFF
   SERVER_MANAGER_XML
     CurveSkeleton.xml
-    SLOSegmentation.xml)
+    SLOSegmentation.xml
+    GHBECVTPolycube.xml)

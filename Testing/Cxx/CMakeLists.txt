@@ -37,3 +37,6 @@ polycubehex_filter_test(TestSLOSegmentationImage
   ARGS "${data_dir}" -V "${baseline_dir}/TestSLOSegmentationImage.png" -T "${temporary_dir}")
 set_tests_properties(Filters.TestSLOSegmentationImage PROPERTIES LABELS rendering)
 polycubehex_filter_test(TestGHBECVTPolycube ARGS "${data_dir}")
+polycubehex_filter_test(TestGHBECVTPolycubeImage
+  ARGS "${data_dir}" -V "${baseline_dir}/TestGHBECVTPolycubeImage.png" -T "${temporary_dir}")
+set_tests_properties(Filters.TestGHBECVTPolycubeImage PROPERTIES LABELS rendering)

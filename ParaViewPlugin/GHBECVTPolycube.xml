@@ -1,0 +1,107 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="PolycubeHexGHBECVTPolycube" class="vtkGHBECVTPolycube" label="gHBECVT Polycube">
+      <Documentation
+        short_help="Automatic polycube labeling and polycube surface of a closed surface (gHBECVT)."
+        long_help="Labels the triangles with six directions and deforms the surface into a polycube.">
+        Labels every triangle with +X, -X, +Y, -Y, +Z or -Z by a generalized harmonic boundary-enhanced CVT of
+        the triangle normals rotated into the local frames of the curve skeleton (gHBECVT; without the skeleton,
+        world normals: HBECVT), repairs the labeling into a valid polycube labeling, and deforms the surface so
+        that every chart becomes an axis-aligned plane. Output "Labeled Surface": PolycubeLabel, ChartId,
+        PolycubeCoordinates, IsCorner and the validity report in field data; output "Polycube": the polycube
+        surface. The skeleton is computed with the Curve Skeleton defaults unless one is connected to the
+        Skeleton input (together with that filter's Surface output as Input).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>
+          A closed triangle surface; with a connected skeleton, the Surface output of the same Curve Skeleton
+          (it carries SkeletonPointId); with Use Pre-Segmentation, an SLO Segmentation output (SegmentId).
+        </Documentation>
+      </InputProperty>
+      <InputProperty name="Skeleton" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>
+          Optional: the Skeleton output of Curve Skeleton (with Tangent, FrameU, FrameV, Radius). When nothing is
+          connected and Use Curve Skeleton is on, the skeleton is computed with the default parameters.
+        </Documentation>
+        <Hints>
+          <Optional/>
+        </Hints>
+      </InputProperty>
+
+      <IntVectorProperty name="UseCurveSkeleton" command="SetUseCurveSkeleton" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Rotate the normals into the skeleton's local frames (gHBECVT), which straightens bent parts into boxes;
+          off: label world normals (HBECVT).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="UsePreSegmentation" command="SetUsePreSegmentation" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Label each cell SegmentId part of the input by its own CVT, then join the parts.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Lambda" command="SetLambda" number_of_elements="1" default_values="0.4">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Weight of the boundary-enhanced term against the squared normal distance (in [0, 4]); larger values
+          give shorter, smoother chart boundaries. 0.4 equals the authors' 0.1 on halved distances.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="RingSize" command="SetRingSize" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="1" max="20"/>
+        <Documentation>Rings of triangles sharing a vertex in the neighbourhood of the boundary term.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1" default_values="0.0001">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>The CVT stops when the relative change of its energy falls below this.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="1"/>
+        <Documentation>Upper bound on the CVT iterations.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MinimumChartArea" command="SetMinimumChartArea" number_of_elements="1" default_values="0.002">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Charts smaller than this fraction of the area are merged away by the repair.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaxRepairIterations" command="SetMaxRepairIterations" number_of_elements="1" default_values="10">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>Upper bound on the repair-and-deform iterations.</Documentation>
+      </IntVectorProperty>
+
+      <PropertyGroup label="Frames">
+        <Property name="Skeleton"/>
+        <Property name="UseCurveSkeleton"/>
+        <Property name="UsePreSegmentation"/>
+      </PropertyGroup>
+      <PropertyGroup label="Boundary-enhanced CVT">
+        <Property name="Lambda"/>
+        <Property name="RingSize"/>
+        <Property name="Tolerance"/>
+        <Property name="MaxIterations"/>
+      </PropertyGroup>
+      <PropertyGroup label="Repair">
+        <Property name="MinimumChartArea"/>
+        <Property name="MaxRepairIterations"/>
+      </PropertyGroup>
+
+      <OutputPort name="Labeled Surface" index="0" id="port0"/>
+      <OutputPort name="Polycube" index="1" id="port1"/>
+      <Hints>
+        <ShowInMenu category="Polycube"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

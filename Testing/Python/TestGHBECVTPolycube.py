@@ -1,0 +1,62 @@
+"""vtkGHBECVTPolycube from Python: reader -> vtkCurveSkeleton -> vtkGHBECVTPolycube (skeleton connected
+explicitly), and numpy checks: every chart of the polycube is planar and axis-aligned, at the label's side."""
+import os
+import unittest
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+import polycubehex
+
+DATA = os.environ.get("POLYCUBEHEX_DATA_DIR", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
+
+
+class GHBECVTPolycubeFromPython(unittest.TestCase):
+    def polycube(self, name):
+        self.reader = vtkXMLPolyDataReader()  # kept alive: an output port does not own its algorithm
+        self.reader.SetFileName(os.path.join(DATA, name + ".vtp"))
+        self.skeleton = polycubehex.vtkCurveSkeleton()
+        self.skeleton.SetInputConnection(self.reader.GetOutputPort())
+        polycube = polycubehex.vtkGHBECVTPolycube()
+        polycube.SetInputConnection(0, self.skeleton.GetOutputPort(1))
+        polycube.SetSkeletonConnection(self.skeleton.GetOutputPort(0))
+        polycube.Update()
+        return polycube
+
+    def test_l_block_charts_are_axis_aligned_planes(self):
+        polycube = self.polycube("l_block")
+        labeled = polycube.GetOutput(0)
+        field = labeled.GetFieldData()
+        self.assertEqual(field.GetArray("PolycubeValid").GetValue(0), 1)
+        self.assertEqual(field.GetArray("NumberOfCharts").GetValue(0), 8)
+        self.assertEqual(field.GetArray("NumberOfCorners").GetValue(0), 12)
+        self.assertEqual(field.GetAbstractArray("InvalidReasons").GetNumberOfValues(), 0)
+        coordinates = vtk_to_numpy(labeled.GetPointData().GetArray("PolycubeCoordinates"))
+        triangles = vtk_to_numpy(labeled.GetPolys().GetData()).reshape(-1, 4)[:, 1:]
+        labels = vtk_to_numpy(labeled.GetCellData().GetArray("PolycubeLabel"))
+        charts = vtk_to_numpy(labeled.GetCellData().GetArray("ChartId"))
+        extent = np.ptp(coordinates, axis=0).max()
+        for chart in np.unique(charts):
+            label = labels[charts == chart][0]
+            self.assertTrue(np.all(labels[charts == chart] == label))
+            axis = label // 2
+            values = coordinates[triangles[charts == chart].ravel(), axis]
+            self.assertLess(np.ptp(values), 1e-9 * extent)  # planar, perpendicular to its axis
+        # Port 1 is the same triangles at those coordinates.
+        np.testing.assert_array_equal(vtk_to_numpy(polycube.GetOutput(1).GetPoints().GetData()), coordinates)
+        corners = vtk_to_numpy(labeled.GetPointData().GetArray("IsCorner"))
+        self.assertEqual(int(corners.sum()), 12)
+
+    def test_defaults(self):
+        f = polycubehex.vtkGHBECVTPolycube()
+        self.assertTrue(f.GetUseCurveSkeleton())
+        self.assertFalse(f.GetUsePreSegmentation())
+        self.assertEqual(f.GetRingSize(), 2)
+        self.assertEqual(f.GetTolerance(), 1e-4)
+        self.assertEqual(f.GetNumberOfInputPorts(), 2)
+        self.assertEqual(f.GetNumberOfOutputPorts(), 2)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
