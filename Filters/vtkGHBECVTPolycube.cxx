@@ -11,6 +11,7 @@
 #include <vtkCellData.h>
 #include <vtkCharArray.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkInformation.h>
@@ -221,6 +222,12 @@ int vtkGHBECVTPolycube::RequestData(
   polycubehex::AddFieldValue(field, "Iterations", result.Iterations);
   polycubehex::AddFieldValue(field, "CVTNumberOfCharts", result.CVTCharts);
   polycubehex::AddFieldValue(field, "CVTNumberOfCorners", result.CVTCorners);
+  vtkNew<vtkDoubleArray> seconds;
+  seconds->SetName("Seconds"); // labeling, repair, deformation
+  seconds->InsertNextValue(result.LabelingSeconds);
+  seconds->InsertNextValue(result.RepairSeconds);
+  seconds->InsertNextValue(result.DeformationSeconds);
+  field->AddArray(seconds);
   vtkNew<vtkStringArray> reasons;
   reasons->SetName("InvalidReasons");
   for (const std::string& r : result.InvalidReasons)

@@ -6,6 +6,7 @@
 #include "SegmentConnectivity.h"
 
 #include <algorithm>
+#include <chrono>
 #include <map>
 
 namespace polycubehex
@@ -53,6 +54,10 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
 
   PolycubeResult result;
   result.Labels.assign(nt, 0);
+  auto since = [](std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  auto start = std::chrono::steady_clock::now();
   if (segments.empty())
   {
     const CVTResult labeling = LabelByCVT(normals, rings, cvt, [&](double f) { ReportProgress(progress, 0.5 * f); });
@@ -86,6 +91,7 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
     }
   }
 
+  result.LabelingSeconds = since(start);
   LabelingCheck check = CheckLabeling(mesh, topology, triangles, result.Labels);
   result.CVTCharts = check.NumberOfCharts;
   result.CVTCorners = check.NumberOfCorners;
@@ -93,9 +99,13 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
   for (int iteration = 1; iteration <= std::max(1, parameters.MaxRepairIterations); ++iteration)
   {
     result.Iterations = iteration;
+    start = std::chrono::steady_clock::now();
     RepairLabeling(mesh, topology, triangles, normals, parameters.MinimumChartArea, 50, result.Labels);
     check = CheckLabeling(mesh, topology, triangles, result.Labels);
+    result.RepairSeconds += since(start);
+    start = std::chrono::steady_clock::now();
     surface = DeformToPolycube(mesh, topology, result.Labels, labelSpace);
+    result.DeformationSeconds += since(start);
     ReportProgress(progress, 0.5 + 0.5 * iteration / std::max(1, parameters.MaxRepairIterations));
     if (check.Valid() && surface.Solved && surface.FlippedTriangles == 0)
     {

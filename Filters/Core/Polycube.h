@@ -49,6 +49,7 @@ struct PolycubeResult
   int CVTCorners = 0; ///< corners of the CVT labeling, before the repair
   bool Valid = false;
   std::vector<std::string> InvalidReasons;
+  double LabelingSeconds = 0.0, RepairSeconds = 0.0, DeformationSeconds = 0.0;
 };
 
 /**

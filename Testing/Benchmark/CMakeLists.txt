@@ -4,3 +4,5 @@ target_link_libraries(BenchmarkCurveSkeleton PRIVATE PolycubeHex::Filters Polycu
 add_executable(BenchmarkSLOSegmentation BenchmarkSLOSegmentation.cxx)
 target_link_libraries(BenchmarkSLOSegmentation PRIVATE PolycubeHex::Filters PolycubeHexCore
   VTK::IOXML VTK::IOGeometry VTK::FiltersCore VTK::FiltersModeling)
+add_executable(BenchmarkPolycube BenchmarkPolycube.cxx)
+target_link_libraries(BenchmarkPolycube PRIVATE PolycubeHex::Filters VTK::IOXML VTK::IOGeometry)
