@@ -1,6 +1,7 @@
 #include "PolycubeDeformation.h"
 
 #include "PolycubeLabeling.h"
+#include "UnionFind.h"
 
 #include <Eigen/SVD>
 #include <Eigen/SparseCholesky>
@@ -33,29 +34,21 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver[3];
   for (int d = 0; d < 3; ++d)
   {
-    std::vector<int> parent(np);
-    std::iota(parent.begin(), parent.end(), 0);
-    auto find = [&](int x) {
-      while (parent[x] != x)
-      {
-        x = parent[x] = parent[parent[x]];
-      }
-      return x;
-    };
+    UnionFind planes(np);
     for (int t = 0; t < nt; ++t)
     {
       if (labels[t] / 2 == d)
       {
         const Triangle& tri = mesh.Triangles[t];
-        parent[find(tri[1])] = find(tri[0]);
-        parent[find(tri[2])] = find(tri[0]);
+        planes.Join(tri[0], tri[1]);
+        planes.Join(tri[0], tri[2]);
       }
     }
     unknown[d].assign(np, -1);
     std::vector<int> ofRoot(np, -1);
     for (int v = 0; v < np; ++v)
     {
-      const int root = find(v);
+      const int root = planes.Find(v);
       if (ofRoot[root] < 0)
       {
         ofRoot[root] = count[d]++;

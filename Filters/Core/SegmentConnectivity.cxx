@@ -1,5 +1,7 @@
 #include "SegmentConnectivity.h"
 
+#include "UnionFind.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -72,27 +74,18 @@ WeightedGraph TriangleGraph(const TriangleMesh& mesh, const MeshTopology& topolo
 int LabelComponents(const WeightedGraph& graph, const std::vector<int>& labels, std::vector<int>& components)
 {
   const int n = static_cast<int>(labels.size());
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x)
-    {
-      x = parent[x] = parent[parent[x]];
-    }
-    return x;
-  };
+  UnionFind sets(n);
   for (const auto& e : graph.Edges)
   {
     if (labels[e[0]] == labels[e[1]])
     {
-      const int a = find(e[0]), b = find(e[1]);
-      parent[std::max(a, b)] = std::min(a, b); // the root is the smallest element
+      sets.Join(e[0], e[1]);
     }
   }
   components.resize(n);
   for (int i = 0; i < n; ++i)
   {
-    components[i] = find(i);
+    components[i] = sets.Find(i);
   }
   return Renumber(components);
 }

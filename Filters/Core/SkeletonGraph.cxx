@@ -1,5 +1,7 @@
 #include "SkeletonGraph.h"
 
+#include "UnionFind.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -193,27 +195,13 @@ std::vector<SkeletonChain> DecomposeSkeleton(const SkeletonGraph& skeleton)
 
 int SkeletonCycleCount(const SkeletonGraph& skeleton)
 {
-  const int n = skeleton.NumberOfPoints();
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x)
-    {
-      x = parent[x] = parent[parent[x]];
-    }
-    return x;
-  };
-  int components = n;
+  UnionFind components(skeleton.NumberOfPoints());
+  int count = skeleton.NumberOfPoints();
   for (const auto& e : skeleton.Edges)
   {
-    const int a = find(e[0]), b = find(e[1]);
-    if (a != b)
-    {
-      parent[std::max(a, b)] = std::min(a, b);
-      --components;
-    }
+    count -= components.Join(e[0], e[1]) ? 1 : 0;
   }
-  return skeleton.NumberOfEdges() - n + components;
+  return skeleton.NumberOfEdges() - skeleton.NumberOfPoints() + count;
 }
 
 void CompleteSurfaceCorrespondence(const MeshTopology& topology, const std::vector<Vec3>& surfacePoints,

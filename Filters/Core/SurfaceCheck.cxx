@@ -1,5 +1,7 @@
 #include "SurfaceCheck.h"
 
+#include "UnionFind.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -11,37 +13,6 @@ namespace polycubehex
 
 namespace
 {
-class UnionFind
-{
-public:
-  explicit UnionFind(int n)
-    : Parent(n)
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), 0);
-  }
-  int Find(int x)
-  {
-    while (this->Parent[x] != x)
-    {
-      this->Parent[x] = this->Parent[this->Parent[x]];
-      x = this->Parent[x];
-    }
-    return x;
-  }
-  void Join(int a, int b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a != b)
-    {
-      this->Parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-
-private:
-  std::vector<int> Parent;
-};
-
 std::string Counted(int n, const char* singular, const char* plural)
 {
   std::ostringstream s;
