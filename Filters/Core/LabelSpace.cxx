@@ -68,7 +68,7 @@ std::vector<Eigen::Matrix3d> SkeletonLabelSpace(const TriangleMesh& mesh,
 
   // Alignment angle of every chain from its triangles' normals.
   const std::vector<Vec3> normals = TriangleNormals(mesh);
-  std::vector<double> sine(chains.size(), 0.0), cosine(chains.size(), 0.0);
+  std::vector<double> sine(chains.size(), 0.0), cosine(chains.size(), 0.0), weight(chains.size(), 0.0);
   for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
   {
     const int s = triangleSkeletonPoint[t];
@@ -82,9 +82,19 @@ std::vector<Eigen::Matrix3d> SkeletonLabelSpace(const TriangleMesh& mesh,
     const double phi = std::atan2(normal.dot(V3(frames.V[s])), normal.dot(V3(frames.U[s])));
     sine[owner[s]] += w * std::sin(4.0 * phi);
     cosine[owner[s]] += w * std::cos(4.0 * phi);
+    weight[owner[s]] += w;
+  }
+  // A round section has no flat sides to face: its angle then follows the label space the chain starts from
+  // (below), or a 45° ambiguity would let two arms of one tube snap to different orientations.
+  std::vector<double> angle(chains.size(), 0.0);
+  std::vector<char> aligned(chains.size(), 0);
+  for (size_t c = 0; c < chains.size(); ++c)
+  {
+    aligned[c] = std::hypot(sine[c], cosine[c]) > 0.3 * weight[c] ? 1 : 0;
+    angle[c] = aligned[c] ? 0.25 * std::atan2(sine[c], cosine[c]) : 0.0;
   }
   auto alignedFrame = [&](int s, int chain) {
-    const double theta = chain >= 0 ? 0.25 * std::atan2(sine[chain], cosine[chain]) : 0.0;
+    const double theta = chain >= 0 ? angle[chain] : 0.0;
     const Eigen::Vector3d t = V3(frames.Tangent[s]), u = V3(frames.U[s]), v = V3(frames.V[s]);
     Eigen::Matrix3d q;
     q.row(0) = t.transpose();
@@ -114,6 +124,20 @@ std::vector<Eigen::Matrix3d> SkeletonLabelSpace(const TriangleMesh& mesh,
     }
     first = alignedFrame(points[1], chain);
     orientation = NearestCubeRotation(labelSpace[points.front()] * first.transpose());
+    if (!aligned[c])
+    {
+      // Turn the normal-plane axes so that the chain starts with the label space it leaves from.
+      const Eigen::Matrix3d wanted = orientation.transpose() * labelSpace[points.front()];
+      const Eigen::Vector3d t = V3(frames.Tangent[points[1]]);
+      Eigen::Vector3d u = wanted.row(1).transpose();
+      u -= u.dot(t) * t;
+      if (u.norm() > 1e-9)
+      {
+        angle[c] = std::atan2(u.dot(V3(frames.V[points[1]])), u.dot(V3(frames.U[points[1]])));
+        first = alignedFrame(points[1], chain);
+        orientation = NearestCubeRotation(labelSpace[points.front()] * first.transpose());
+      }
+    }
     // Arc length between chain points a <= b.
     std::vector<double> arcTo(points.size(), 0.0);
     for (size_t i = 1; i < points.size(); ++i)

@@ -95,33 +95,25 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
   LabelingCheck check = CheckLabeling(mesh, topology, triangles, result.Labels);
   result.CVTCharts = check.NumberOfCharts;
   result.CVTCorners = check.NumberOfCorners;
-  PolycubeSurface surface;
+  // Repair until the conditions hold or a pass changes nothing (each call runs up to 50 passes), then deform
+  // once: the deformation is the check, and the most expensive step.
+  start = std::chrono::steady_clock::now();
   for (int iteration = 1; iteration <= std::max(1, parameters.MaxRepairIterations); ++iteration)
   {
     result.Iterations = iteration;
-    start = std::chrono::steady_clock::now();
-    RepairLabeling(mesh, topology, triangles, normals, parameters.MinimumChartArea, 50, result.Labels);
+    const int changed =
+      RepairLabeling(mesh, topology, triangles, normals, parameters.MinimumChartArea, 50, result.Labels);
     check = CheckLabeling(mesh, topology, triangles, result.Labels);
-    result.RepairSeconds += since(start);
-    start = std::chrono::steady_clock::now();
-    surface = DeformToPolycube(mesh, topology, result.Labels, labelSpace);
-    result.DeformationSeconds += since(start);
-    ReportProgress(progress, 0.5 + 0.5 * iteration / std::max(1, parameters.MaxRepairIterations));
-    if (check.Valid() && surface.Solved && surface.FlippedTriangles == 0)
-    {
-      break;
-    }
-    if (iteration == parameters.MaxRepairIterations)
-    {
-      break;
-    }
-    // Flipped triangles follow their deformed normal when that changes the labeling; a valid labeling whose
-    // deformation still folds is as good as this repair gets.
-    if (check.Valid())
+    ReportProgress(progress, 0.5 + 0.3 * iteration / std::max(1, parameters.MaxRepairIterations));
+    if (check.Valid() || changed == 0)
     {
       break;
     }
   }
+  result.RepairSeconds = since(start);
+  start = std::chrono::steady_clock::now();
+  const PolycubeSurface surface = DeformToPolycube(mesh, topology, result.Labels, labelSpace);
+  result.DeformationSeconds = since(start);
   result.Charts = check.Charts;
   result.NumberOfCharts = check.NumberOfCharts;
   result.IsCorner = check.IsCorner;

@@ -4,9 +4,9 @@
  * repair, and the deformation check, iterated until valid or a bound (the paper's §3, with the repair our own
  * pipeline needs instead of hand edits).
  *
- * Loop: label by the CVT (PolycubeLabeling.h); then up to MaxRepairIterations times: repair the labeling, check
- * the conditions, deform (PolycubeDeformation.h); stop when the labeling is valid and no deformed triangle is
- * flipped; otherwise the flipped triangles take the label of their deformed normal and the loop goes on.
+ * Steps: label by the CVT (PolycubeLabeling.h); repair and check the conditions up to MaxRepairIterations times
+ * (until they hold, or a round changes nothing); deform once (PolycubeDeformation.h). The polycube is valid when
+ * the conditions hold and no deformed triangle is flipped; otherwise InvalidReasons says what failed.
  * With pre-segments, each segment is labelled by its own CVT (boundary term inside the segment only) and the
  * labels are joined before the repair.
  */
@@ -43,7 +43,7 @@ struct PolycubeResult
   int NumberOfCharts = 0;
   int NumberOfCorners = 0;
   int FlippedTriangles = 0;
-  int Iterations = 0; ///< repair iterations used
+  int Iterations = 0; ///< repair rounds used
   int CVTIterations = 0;
   int CVTCharts = 0;  ///< charts of the CVT labeling, before the repair
   int CVTCorners = 0; ///< corners of the CVT labeling, before the repair

@@ -11,6 +11,8 @@ namespace polycubehex
 
 namespace
 {
+constexpr double LargeChartFraction = 0.05;
+
 int Axis(int label)
 {
   return label / 2;
@@ -210,10 +212,13 @@ int RepairLabeling(const TriangleMesh& mesh, const MeshTopology& topology, const
     int worst = -1;
     for (int c = 0; c < count; ++c)
     {
-      bool bad = area[c] < minimumChartArea * total || shared[c].size() < 4;
+      // Large charts are never merged away: merging lowers the neighbour counts of the charts around, and a
+      // cascade of merges can swallow the whole surface. A large violator stays and is reported.
+      const bool small = area[c] < LargeChartFraction * total;
+      bool bad = area[c] < minimumChartArea * total || (small && shared[c].size() < 4);
       for (const auto& s : shared[c])
       {
-        bad = bad || (Opposite(chartLabel[c], chartLabel[s.first]) && area[c] <= area[s.first]);
+        bad = bad || (small && Opposite(chartLabel[c], chartLabel[s.first]) && area[c] <= area[s.first]);
       }
       if (bad && (worst < 0 || area[c] < area[worst]))
       {

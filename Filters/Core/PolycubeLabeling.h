@@ -64,7 +64,9 @@ LabelingCheck CheckLabeling(const TriangleMesh& mesh, const MeshTopology& topolo
  * label of the two neighbours that agree; a chart that is tiny (area below minimumChartArea of the total), has
  * fewer than 4 neighbours, or touches a chart of the opposite label takes the label of the neighbour with the
  * longest shared boundary among those that do not oppose it (a chart touching its opposite keeps its label if
- * it is the larger of the two); repeated until nothing changes or `maxPasses`.
+ * it is the larger of the two); repeated until nothing changes or `maxPasses`. Charts above 5% of the area are
+ * not merged for the last two reasons (a cascade of merges could swallow the surface): they stay and are
+ * reported by CheckLabeling.
  * @return the number of passes that changed something.
  */
 int RepairLabeling(const TriangleMesh& mesh, const MeshTopology& topology, const WeightedGraph& triangles,
