@@ -9,6 +9,7 @@
 #include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
+#include <vtkIntArray.h>
 #include <vtkMath.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -254,6 +255,33 @@ void TestDeterminismAndErrors(const std::string& data)
   third->SetSkeletonConnection(skeleton->GetOutputPort(0));
   third->Update();
   CHECK_EQUAL(Field(third->GetOutput(0), "NumberOfCorners"), 12);
+
+  // Pre-segmentation: a single segment labels exactly like no segmentation; a missing SegmentId is an error.
+  vtkNew<vtkPolyData> oneSegment;
+  oneSegment->DeepCopy(lBlock);
+  vtkNew<vtkIntArray> segment;
+  segment->SetName("SegmentId");
+  segment->SetNumberOfTuples(oneSegment->GetNumberOfCells());
+  segment->FillValue(0);
+  oneSegment->GetCellData()->AddArray(segment);
+  vtkNew<vtkGHBECVTPolycube> segmented;
+  segmented->SetInputData(oneSegment);
+  segmented->UsePreSegmentationOn();
+  segmented->Update();
+  std::vector<int> labels;
+  vtkDataArray* segmentedLabels = segmented->GetOutput(0)->GetCellData()->GetArray("PolycubeLabel");
+  for (vtkIdType t = 0; segmentedLabels && t < segmentedLabels->GetNumberOfTuples(); ++t)
+  {
+    labels.push_back(static_cast<int>(segmentedLabels->GetTuple1(t)));
+  }
+  CHECK(labels == Build(lBlock, true).Labels);
+  vtkNew<vtkGHBECVTPolycube> unsegmented;
+  vtkNew<filtertesting::MessageCatcher> unsegmentedMessages;
+  unsegmentedMessages->Watch(unsegmented);
+  unsegmented->SetInputData(lBlock);
+  unsegmented->UsePreSegmentationOn();
+  CHECK(unsegmented->GetExecutive()->Update() == 0);
+  CHECK(unsegmentedMessages->ErrorMentions("has no cell data SegmentId"));
 
   // The shared input check.
   vtkNew<vtkPolyData> empty;
