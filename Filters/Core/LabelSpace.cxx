@@ -2,6 +2,8 @@
 
 #include "Curvature.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -194,7 +196,34 @@ std::vector<Eigen::Matrix3d> SkeletonLabelSpace(const TriangleMesh& mesh,
       done[s] = 1;
     }
   }
-  return labelSpace;
+  // Near a junction the chains leaving it straighten from orientations snapped independently: blend each
+  // chain's label space from the junction's over two junction radii, so that neighbouring triangles do not get
+  // target edges rotated apart (they fold in the deformation).
+  const std::vector<int> degree = SkeletonDegrees(skeleton);
+  std::vector<Eigen::Matrix3d> blended = labelSpace;
+  for (const SkeletonChain& chain : chains)
+  {
+    const std::vector<int>& points = chain.Points;
+    const int junction = points.front();
+    if (points.size() < 2 || degree[junction] < 3)
+    {
+      continue;
+    }
+    const Eigen::Quaterniond from(labelSpace[junction]);
+    const double reach = 2.0 * radius[junction];
+    double arc = 0.0;
+    for (size_t i = 1; i < points.size() && reach > 0.0; ++i)
+    {
+      arc += (V3(skeleton.Points[points[i]]) - V3(skeleton.Points[points[i - 1]])).norm();
+      if (arc >= reach)
+      {
+        break;
+      }
+      const Eigen::Quaterniond to(labelSpace[points[i]]);
+      blended[points[i]] = from.slerp(arc / reach, to).toRotationMatrix();
+    }
+  }
+  return blended;
 }
 
 } // namespace polycubehex
