@@ -112,7 +112,48 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
   }
   result.RepairSeconds = since(start);
   start = std::chrono::steady_clock::now();
-  const PolycubeSurface surface = DeformToPolycube(mesh, topology, result.Labels, labelSpace);
+  PolycubeSurface surface = DeformToPolycube(mesh, topology, result.Labels, labelSpace);
+  // A fold means the labeling cuts across the mesh there: a flipped triangle with a vertex on another chart
+  // takes that chart's label (the one among its edge neighbours that fits its normal best), and the repair and
+  // deformation run again, while that lowers the number of flips.
+  const CompressedRows& edgeNeighbours = topology.GetTriangleEdgeNeighbors();
+  for (int round = 0; round < parameters.MaxRepairIterations && surface.FlippedTriangles > 0; ++round)
+  {
+    std::vector<int> labels = result.Labels;
+    for (int t = 0; t < nt; ++t)
+    {
+      if (!surface.Flipped[t])
+      {
+        continue;
+      }
+      int best = -1;
+      double bestFit = -2.0;
+      for (const int* u = edgeNeighbours.RowBegin(t); u != edgeNeighbours.RowEnd(t); ++u)
+      {
+        const int candidate = result.Labels[*u];
+        const double fit = normals.row(t).dot(LabelDirection(candidate).transpose());
+        if (candidate != result.Labels[t] && fit > bestFit)
+        {
+          bestFit = fit;
+          best = candidate;
+        }
+      }
+      if (best >= 0)
+      {
+        labels[t] = best;
+      }
+    }
+    RepairLabeling(mesh, topology, triangles, normals, parameters.MinimumChartArea, 50, labels);
+    const LabelingCheck candidateCheck = CheckLabeling(mesh, topology, triangles, labels);
+    PolycubeSurface candidate = DeformToPolycube(mesh, topology, labels, labelSpace);
+    if (!candidateCheck.Valid() || candidate.FlippedTriangles >= surface.FlippedTriangles)
+    {
+      break;
+    }
+    result.Labels = labels;
+    check = candidateCheck;
+    surface = std::move(candidate);
+  }
   result.DeformationSeconds = since(start);
   result.Charts = check.Charts;
   result.NumberOfCharts = check.NumberOfCharts;

@@ -5,8 +5,10 @@
  * pipeline needs instead of hand edits).
  *
  * Steps: label by the CVT (PolycubeLabeling.h); repair and check the conditions up to MaxRepairIterations times
- * (until they hold, or a round changes nothing); deform once (PolycubeDeformation.h). The polycube is valid when
- * the conditions hold and no deformed triangle is flipped; otherwise InvalidReasons says what failed.
+ * (until they hold, or a round changes nothing); deform (PolycubeDeformation.h); then, up to MaxRepairIterations
+ * times while triangles flip, give each flipped triangle the best-fitting label of its edge neighbours, repair,
+ * and deform again, keeping the new labeling only if it is valid and flips fewer triangles. The polycube is
+ * valid when the conditions hold and no deformed triangle is flipped; otherwise InvalidReasons says what failed.
  * With pre-segments, each segment is labelled by its own CVT (boundary term inside the segment only) and the
  * labels are joined before the repair.
  */

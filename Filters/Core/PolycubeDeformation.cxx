@@ -156,10 +156,8 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
   {
     const Triangle& tri = mesh.Triangles[t];
     normal[t] = (point(tri[1]) - point(tri[0])).cross(point(tri[2]) - point(tri[0]));
-    if (!(normal[t].dot(LabelDirection(labels[t])) > 1e-12 * diagonal * diagonal))
-    {
-      ++result.FlippedTriangles;
-    }
+    result.Flipped.push_back(normal[t].dot(LabelDirection(labels[t])) > 1e-12 * diagonal * diagonal ? 0 : 1);
+    result.FlippedTriangles += result.Flipped.back();
   }
   return result;
 }

@@ -30,6 +30,7 @@ struct PolycubeSurface
 {
   std::vector<Vec3> Coordinates; ///< every vertex on the polycube
   int FlippedTriangles = 0;
+  std::vector<char> Flipped; ///< per triangle
   bool Solved = false;
 };
 
