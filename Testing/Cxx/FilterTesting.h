@@ -4,7 +4,10 @@
 
 #include "../Core/TestHarness.h"
 
+#include <vtkAlgorithm.h>
 #include <vtkCommand.h>
+#include <vtkDataSet.h>
+#include <vtkExecutive.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
@@ -71,6 +74,34 @@ private:
     return false;
   }
 };
+
+/**
+ * Updates `filter` (inputs and properties set by the caller) and tells whether it failed as bad input must:
+ * a failed update, an error mentioning `text`, and empty outputs. Prints what it got otherwise.
+ */
+inline bool FailsWith(vtkAlgorithm* filter, const std::string& text)
+{
+  vtkNew<MessageCatcher> messages;
+  messages->Watch(filter);
+  const bool failed = filter->GetExecutive()->Update() == 0;
+  bool empty = true;
+  for (int port = 0; port < filter->GetNumberOfOutputPorts(); ++port)
+  {
+    vtkDataSet* output = vtkDataSet::SafeDownCast(filter->GetOutputDataObject(port));
+    empty = empty && (!output || output->GetNumberOfPoints() == 0);
+  }
+  const bool mentioned = messages->ErrorMentions(text);
+  if (!(failed && empty && mentioned))
+  {
+    std::cout << "expected a failure with \"" << text << "\": failed " << failed << ", empty outputs " << empty
+              << ", errors:\n";
+    for (const std::string& e : messages->Errors)
+    {
+      std::cout << "  " << e << "\n";
+    }
+  }
+  return failed && empty && mentioned;
+}
 
 /// Collects progress values.
 class ProgressRecorder : public vtkCommand

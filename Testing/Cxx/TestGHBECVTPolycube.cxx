@@ -230,24 +230,17 @@ void TestDeterminismAndErrors(const std::string& data)
   // A surface on input port 1 is not a skeleton.
   vtkNew<vtkSphereSource> sphere;
   vtkNew<vtkGHBECVTPolycube> filter;
-  vtkNew<filtertesting::MessageCatcher> messages;
-  messages->Watch(filter);
   filter->SetInputData(lBlock);
   filter->SetSkeletonConnection(sphere->GetOutputPort());
-  CHECK(filter->GetExecutive()->Update() == 0);
-  CHECK(messages->ErrorMentions("Input port 1 is not a curve skeleton"));
-  CHECK_EQUAL(filter->GetOutput(0)->GetNumberOfPoints(), vtkIdType(0));
+  CHECK(filtertesting::FailsWith(filter, "Input port 1 is not a curve skeleton"));
 
   // A skeleton on port 1 with a surface that lacks SkeletonPointId.
   vtkNew<vtkCurveSkeleton> skeleton;
   skeleton->SetInputData(lBlock);
   vtkNew<vtkGHBECVTPolycube> second;
-  vtkNew<filtertesting::MessageCatcher> secondMessages;
-  secondMessages->Watch(second);
   second->SetInputData(lBlock);
   second->SetSkeletonConnection(skeleton->GetOutputPort(0));
-  CHECK(second->GetExecutive()->Update() == 0);
-  CHECK(secondMessages->ErrorMentions("needs the cell data SkeletonPointId"));
+  CHECK(filtertesting::FailsWith(second, "needs the cell data SkeletonPointId"));
 
   // Skeleton and surface from the same vtkCurveSkeleton: the same result as the internal skeleton.
   vtkNew<vtkGHBECVTPolycube> third;
@@ -276,21 +269,15 @@ void TestDeterminismAndErrors(const std::string& data)
   }
   CHECK(labels == Build(lBlock, true).Labels);
   vtkNew<vtkGHBECVTPolycube> unsegmented;
-  vtkNew<filtertesting::MessageCatcher> unsegmentedMessages;
-  unsegmentedMessages->Watch(unsegmented);
   unsegmented->SetInputData(lBlock);
   unsegmented->UsePreSegmentationOn();
-  CHECK(unsegmented->GetExecutive()->Update() == 0);
-  CHECK(unsegmentedMessages->ErrorMentions("has no cell data SegmentId"));
+  CHECK(filtertesting::FailsWith(unsegmented, "has no cell data SegmentId"));
 
   // The shared input check.
   vtkNew<vtkPolyData> empty;
   vtkNew<vtkGHBECVTPolycube> fourth;
-  vtkNew<filtertesting::MessageCatcher> fourthMessages;
-  fourthMessages->Watch(fourth);
   fourth->SetInputData(empty);
-  CHECK(fourth->GetExecutive()->Update() == 0);
-  CHECK(fourthMessages->ErrorMentions("the input is empty"));
+  CHECK(filtertesting::FailsWith(fourth, "the input is empty"));
 }
 } // namespace
 

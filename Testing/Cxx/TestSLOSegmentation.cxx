@@ -216,18 +216,9 @@ void TestParameterErrors(const std::string& data)
   auto input = filtertesting::ReadSurface(data + "/box.vtp");
   auto expect = [&](const std::function<void(vtkSLOSegmentation*)>& configure, const std::string& text) {
     vtkNew<vtkSLOSegmentation> filter;
-    vtkNew<filtertesting::MessageCatcher> messages;
-    messages->Watch(filter);
     filter->SetInputData(input);
     configure(filter);
-    const bool ok = filter->GetExecutive()->Update() == 1;
-    if (!messages->ErrorMentions(text))
-    {
-      std::cout << "expected an error with \"" << text << "\"\n";
-    }
-    CHECK(!ok);
-    CHECK(messages->ErrorMentions(text));
-    CHECK_EQUAL(filter->GetOutput()->GetNumberOfPoints(), vtkIdType(0));
+    CHECK(filtertesting::FailsWith(filter, text));
   };
   expect([&](vtkSLOSegmentation* f) { f->SetNumberOfSegments(input->GetNumberOfPoints() + 1); },
     "is larger than the number of vertices");
@@ -236,11 +227,8 @@ void TestParameterErrors(const std::string& data)
   // The shared input check.
   vtkNew<vtkPolyData> empty;
   vtkNew<vtkSLOSegmentation> filter;
-  vtkNew<filtertesting::MessageCatcher> messages;
-  messages->Watch(filter);
   filter->SetInputData(empty);
-  CHECK(filter->GetExecutive()->Update() == 0);
-  CHECK(messages->ErrorMentions("the input is empty"));
+  CHECK(filtertesting::FailsWith(filter, "the input is empty"));
 }
 } // namespace
 
