@@ -102,7 +102,7 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
   {
     result.Iterations = iteration;
     const int changed =
-      RepairLabeling(mesh, topology, triangles, normals, parameters.MinimumChartArea, 50, result.Labels);
+      RepairLabeling(topology, triangles, parameters.MinimumChartArea, 50, result.Labels);
     check = CheckLabeling(mesh, topology, triangles, result.Labels);
     ReportProgress(progress, 0.5 + 0.3 * iteration / std::max(1, parameters.MaxRepairIterations));
     if (check.Valid() || changed == 0)
@@ -143,7 +143,7 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
         labels[t] = best;
       }
     }
-    RepairLabeling(mesh, topology, triangles, normals, parameters.MinimumChartArea, 50, labels);
+    RepairLabeling(topology, triangles, parameters.MinimumChartArea, 50, labels);
     const LabelingCheck candidateCheck = CheckLabeling(mesh, topology, triangles, labels);
     PolycubeSurface candidate = DeformToPolycube(mesh, topology, labels, labelSpace);
     if (!candidateCheck.Valid() || candidate.FlippedTriangles >= surface.FlippedTriangles)

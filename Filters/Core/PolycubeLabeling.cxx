@@ -150,11 +150,9 @@ LabelingCheck CheckLabeling(const TriangleMesh& mesh, const MeshTopology& topolo
   return check;
 }
 
-int RepairLabeling(const TriangleMesh& mesh, const MeshTopology& topology, const WeightedGraph& triangles,
-  const Eigen::MatrixXd& normals, double minimumChartArea, int maxPasses, std::vector<int>& labels)
+int RepairLabeling(const MeshTopology& topology, const WeightedGraph& triangles, double minimumChartArea,
+  int maxPasses, std::vector<int>& labels)
 {
-  (void)mesh;
-  (void)normals;
   const double total = std::accumulate(triangles.ElementWeights.begin(), triangles.ElementWeights.end(), 0.0);
   const CompressedRows& edgeNeighbours = topology.GetTriangleEdgeNeighbors();
   int changedPasses = 0;

@@ -69,8 +69,8 @@ LabelingCheck CheckLabeling(const TriangleMesh& mesh, const MeshTopology& topolo
  * reported by CheckLabeling.
  * @return the number of passes that changed something.
  */
-int RepairLabeling(const TriangleMesh& mesh, const MeshTopology& topology, const WeightedGraph& triangles,
-  const Eigen::MatrixXd& normals, double minimumChartArea, int maxPasses, std::vector<int>& labels);
+int RepairLabeling(const MeshTopology& topology, const WeightedGraph& triangles, double minimumChartArea,
+  int maxPasses, std::vector<int>& labels);
 
 } // namespace polycubehex
 
