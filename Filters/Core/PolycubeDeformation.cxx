@@ -3,7 +3,6 @@
 #include "PolycubeLabeling.h"
 #include "UnionFind.h"
 
-#include <Eigen/SVD>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -11,11 +10,6 @@
 
 namespace polycubehex
 {
-
-namespace
-{
-constexpr int ArapIterations = 10;
-}
 
 PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& topology,
   const std::vector<int>& labels, const std::vector<Eigen::Matrix3d>& labelSpace)
@@ -28,7 +22,7 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
   result.Solved = true;
 
   // Per axis: one unknown per chart plane (union-find over the vertices of ±d triangles) or free vertex, and
-  // the factorized normal equations of the edge fit, which do not change between iterations.
+  // the factorized normal equations of the edge fit.
   std::vector<int> unknown[3];
   int count[3] = { 0, 0, 0 };
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver[3];
@@ -83,67 +77,37 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
     }
   }
 
-  // Target edge vectors: first the label-space edges L_T e; then, as-rigid-as-possible, each triangle's edges
-  // rotated by the rotation that best maps them onto the current deformed triangle (Procrustes), which lets
-  // the charts' neighbourhoods bend instead of folding.
-  auto edge = [&](const std::vector<Vec3>& p, int i, int j) {
-    return Eigen::Vector3d(p[j][0] - p[i][0], p[j][1] - p[i][1], p[j][2] - p[i][2]);
+  // Target edge vectors: the label-space edges L_T e.
+  auto edge = [&](int i, int j) {
+    return Eigen::Vector3d(mesh.Points[j][0] - mesh.Points[i][0], mesh.Points[j][1] - mesh.Points[i][1],
+      mesh.Points[j][2] - mesh.Points[i][2]);
   };
-  std::vector<Eigen::Matrix3d> targetRotation(nt);
-  for (int t = 0; t < nt; ++t)
-  {
-    targetRotation[t] = rotation(t);
-  }
   const Eigen::Vector3d p0(mesh.Points[0][0], mesh.Points[0][1], mesh.Points[0][2]);
   const Eigen::Vector3d pinned = rotation(topology.GetVertexTriangles().RowBegin(0)[0]) * p0;
-  for (int iteration = 0; iteration <= ArapIterations; ++iteration)
+  for (int d = 0; d < 3; ++d)
   {
-    if (iteration > 0)
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(count[d]);
+    for (int t = 0; t < nt; ++t)
     {
-      for (int t = 0; t < nt; ++t)
+      const Triangle& tri = mesh.Triangles[t];
+      const Eigen::Matrix3d r = rotation(t);
+      for (int k = 0; k < 3; ++k)
       {
-        const Triangle& tri = mesh.Triangles[t];
-        Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-        for (int k = 0; k < 3; ++k)
+        const int i = tri[k], j = tri[(k + 1) % 3];
+        const int a = unknown[d][i], b = unknown[d][j];
+        if (a != b)
         {
-          covariance += edge(mesh.Points, tri[k], tri[(k + 1) % 3]) *
-            edge(result.Coordinates, tri[k], tri[(k + 1) % 3]).transpose();
+          const double target = (r * edge(i, j))[d];
+          rhs[a] -= target;
+          rhs[b] += target;
         }
-        Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
-        Eigen::Matrix3d r = svd.matrixV() * svd.matrixU().transpose();
-        if (r.determinant() < 0.0)
-        {
-          Eigen::Matrix3d v = svd.matrixV();
-          v.col(2) *= -1.0;
-          r = v * svd.matrixU().transpose();
-        }
-        targetRotation[t] = r;
       }
     }
-    for (int d = 0; d < 3; ++d)
+    rhs[unknown[d][0]] += 1e-6 * pinned[d];
+    const Eigen::VectorXd x = solver[d].solve(rhs);
+    for (int v = 0; v < np; ++v)
     {
-      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(count[d]);
-      for (int t = 0; t < nt; ++t)
-      {
-        const Triangle& tri = mesh.Triangles[t];
-        for (int k = 0; k < 3; ++k)
-        {
-          const int i = tri[k], j = tri[(k + 1) % 3];
-          const int a = unknown[d][i], b = unknown[d][j];
-          if (a != b)
-          {
-            const double target = (targetRotation[t] * edge(mesh.Points, i, j))[d];
-            rhs[a] -= target;
-            rhs[b] += target;
-          }
-        }
-      }
-      rhs[unknown[d][0]] += 1e-6 * pinned[d];
-      const Eigen::VectorXd x = solver[d].solve(rhs);
-      for (int v = 0; v < np; ++v)
-      {
-        result.Coordinates[v][d] = x[unknown[d][v]];
-      }
+      result.Coordinates[v][d] = x[unknown[d][v]];
     }
   }
 

@@ -5,10 +5,10 @@
  * Per axis d separately (Gregson et al. 2011; Evocube's fast check): the vertices of all triangles labelled ±d
  * are grouped by union-find, one unknown per group (the chart's plane d = const); every other vertex keeps
  * its own unknown; the d-coordinates are the sparse least-squares fit of every triangle's edges to target
- * edge vectors — first L_T e, the triangle's edges rotated into label space (LabelSpace.h; the identity for
- * HBECVT, which straightens nothing), then for a few as-rigid-as-possible iterations R_T e with R_T the rotation
- * that best maps the triangle onto its current deformed self (Procrustes) — solved by SimplicialLDLT on the
- * normal equations (factorized once per axis), with vertex 0 pinned softly to fix the translation.
+ * edge vectors L_T e, the triangle's edges rotated into label space (LabelSpace.h; the identity for HBECVT,
+ * which straightens nothing), solved by SimplicialLDLT on the normal equations, with vertex 0 pinned softly to
+ * fix the translation. (As-rigid-as-possible iterations on top were tried: they made the U-shaped HBECVT
+ * polycube of the parabola fold and helped nowhere else.)
  *
  * Check (Evocube's): a deformed triangle is flipped when its normal does not point along its label; zero area
  * counts as flipped. Zero flips means every chart keeps its orientation, so that the planes are in a usable

@@ -139,6 +139,7 @@ void TestParabola(const std::string& data)
             << " after repair\n";
   CHECK(hbecvt.CVTCorners >= 16);
   CHECK(hbecvt.Corners >= 16);
+  CHECK_EQUAL(hbecvt.Valid, 1); // a valid U-shaped polycube, just not the compact one
   // gHBECVT straightens it: one box.
   const Polycube ghbecvt = Build(parabola, true);
   Expect(ghbecvt, "parabola, gHBECVT", 6, 8);
