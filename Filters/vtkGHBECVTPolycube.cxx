@@ -207,6 +207,18 @@ int vtkGHBECVTPolycube::RequestData(
     vtkErrorMacro("Polycube construction failed: " << e.what());
     return 0;
   }
+  // No hand edits: when the skeleton's frames give no valid polycube, world axes (HBECVT) may, as on shapes
+  // whose parts are not tubes; keep whichever is valid, the skeleton's when both or neither are.
+  bool usedSkeleton = !labelSpace.empty();
+  if (usedSkeleton && !result.Valid)
+  {
+    polycubehex::PolycubeResult world = polycubehex::ConstructPolycube(mesh, {}, segments, parameters);
+    if (world.Valid)
+    {
+      result = std::move(world);
+      usedSkeleton = false;
+    }
+  }
 
   polycubehex::BuildSurfaceOutput(input, surface, labeled);
   polycubehex::AddArray<vtkIntArray>(labeled->GetCellData(), "PolycubeLabel", result.Labels);
@@ -220,6 +232,7 @@ int vtkGHBECVTPolycube::RequestData(
   polycubehex::AddFieldValue(field, "PolycubeValid", result.Valid ? 1 : 0);
   polycubehex::AddFieldValue(field, "FlippedTriangles", result.FlippedTriangles);
   polycubehex::AddFieldValue(field, "Iterations", result.Iterations);
+  polycubehex::AddFieldValue(field, "UsedCurveSkeleton", usedSkeleton ? 1 : 0);
   polycubehex::AddFieldValue(field, "CVTNumberOfCharts", result.CVTCharts);
   polycubehex::AddFieldValue(field, "CVTNumberOfCorners", result.CVTCorners);
   vtkNew<vtkDoubleArray> seconds;

@@ -14,9 +14,14 @@
  * (output 0 of vtkCurveSkeleton, with `Tangent`, `FrameU`, `FrameV`); with UseCurveSkeleton on and nothing
  * connected, the skeleton is computed with vtkCurveSkeleton's defaults.
  *
+ * When the skeleton's frames give no valid polycube, the labeling is redone in world axes (HBECVT) and kept if
+ * that one is valid; field data `UsedCurveSkeleton` says which was kept.
+ *
  * Output port 0 "Labeled Surface": the input with cell data `PolycubeLabel` (0..5 = +X, −X, +Y, −Y, +Z, −Z, in the
  * polycube's own axes) and `ChartId`, point data `PolycubeCoordinates` and `IsCorner`, field data
- * `NumberOfCharts`, `NumberOfCorners`, `PolycubeValid`, `FlippedTriangles`, `InvalidReasons`, `Iterations`.
+ * `NumberOfCharts`, `NumberOfCorners`, `PolycubeValid`, `FlippedTriangles`, `InvalidReasons`, `Iterations`,
+ * `UsedCurveSkeleton`, `CVTNumberOfCharts`, `CVTNumberOfCorners` (before repair), `Seconds` (labeling, repair,
+ * deformation).
  * Output port 1 "Polycube": the same triangles at `PolycubeCoordinates`, with the same cell data.
  *
  * Preconditions: those of vtkCurveSkeleton (closed, manifold, one component; repaired or reported by the

@@ -6,6 +6,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
+#include <algorithm>
 #include <numeric>
 
 namespace polycubehex
@@ -21,6 +22,22 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
   auto rotation = [&](int t) { return labelSpace.empty() ? Eigen::Matrix3d::Identity() : labelSpace[t]; };
   result.Solved = true;
 
+  // Every edge equation scaled by 1 / |e|², so that each edge asks to keep its relative shape whatever its size.
+  auto weight = [&](int i, int j) {
+    double l2 = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      l2 += (mesh.Points[j][c] - mesh.Points[i][c]) * (mesh.Points[j][c] - mesh.Points[i][c]);
+    }
+    return 1.0 / std::max(l2, 1e-300);
+  };
+  // Vertex 0 is pinned with a tiny fraction of the typical edge weight: it only fixes the translation.
+  double pin = 0.0;
+  for (int t = 0; t < nt; ++t)
+  {
+    pin += weight(mesh.Triangles[t][0], mesh.Triangles[t][1]);
+  }
+  pin *= 1e-6 / std::max(nt, 1);
   // Per axis: one unknown per chart plane (union-find over the vertices of ±d triangles) or free vertex, and
   // the factorized normal equations of the edge fit.
   std::vector<int> unknown[3];
@@ -58,15 +75,15 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
         const int a = unknown[d][tri[k]], b = unknown[d][tri[(k + 1) % 3]];
         if (a != b)
         {
-          triplets.emplace_back(a, a, 1.0);
-          triplets.emplace_back(b, b, 1.0);
-          triplets.emplace_back(a, b, -1.0);
-          triplets.emplace_back(b, a, -1.0);
+          const double w = weight(tri[k], tri[(k + 1) % 3]);
+          triplets.emplace_back(a, a, w);
+          triplets.emplace_back(b, b, w);
+          triplets.emplace_back(a, b, -w);
+          triplets.emplace_back(b, a, -w);
         }
       }
     }
-    // Vertex 0 pinned softly: the system is otherwise defined up to a shift.
-    triplets.emplace_back(unknown[d][0], unknown[d][0], 1e-6);
+    triplets.emplace_back(unknown[d][0], unknown[d][0], pin);
     Eigen::SparseMatrix<double> system(count[d], count[d]);
     system.setFromTriplets(triplets.begin(), triplets.end());
     solver[d].compute(system);
@@ -97,13 +114,13 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
         const int a = unknown[d][i], b = unknown[d][j];
         if (a != b)
         {
-          const double target = (r * edge(i, j))[d];
+          const double target = weight(i, j) * (r * edge(i, j))[d];
           rhs[a] -= target;
           rhs[b] += target;
         }
       }
     }
-    rhs[unknown[d][0]] += 1e-6 * pinned[d];
+    rhs[unknown[d][0]] += pin * pinned[d];
     const Eigen::VectorXd x = solver[d].solve(rhs);
     for (int v = 0; v < np; ++v)
     {

@@ -6,8 +6,9 @@
  * are grouped by union-find, one unknown per group (the chart's plane d = const); every other vertex keeps
  * its own unknown; the d-coordinates are the sparse least-squares fit of every triangle's edges to target
  * edge vectors L_T e, the triangle's edges rotated into label space (LabelSpace.h; the identity for HBECVT,
- * which straightens nothing), solved by SimplicialLDLT on the normal equations, with vertex 0 pinned softly to
- * fix the translation. (As-rigid-as-possible iterations on top were tried: they made the U-shaped HBECVT
+ * which straightens nothing), each edge's equation weighted by 1/|e|² so that small triangles keep their shape
+ * as much as large ones (it cut the T tubes' folds from 111 to 12), solved by SimplicialLDLT on the normal
+ * equations, with vertex 0 pinned softly to fix the translation. (As-rigid-as-possible iterations on top were tried: they made the U-shaped HBECVT
  * polycube of the parabola fold and helped nowhere else.)
  *
  * Check (Evocube's): a deformed triangle is flipped when its normal does not point along its label; zero area

@@ -21,9 +21,9 @@ int Field(vtkPolyData* data, const char* name)
 
 int main(int argc, char* argv[])
 {
-  std::printf("| model | triangles | skeleton s | labeling s | repair s | deformation s | charts | corners | valid | "
-              "flipped | HBECVT corners (valid) | why not valid |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+  std::printf("| model | triangles | skeleton s | labeling s | repair s | deformation s | frames | charts | corners | "
+              "valid | flipped | HBECVT corners (valid) | why not valid |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---|\n");
   for (int a = 1; a < argc; ++a)
   {
     const std::string path = argv[a];
@@ -50,9 +50,10 @@ int main(int argc, char* argv[])
       why += (why.empty() ? "" : "; ") + reasons->GetValue(i);
     }
     const std::string name = path.substr(path.find_last_of('/') + 1);
-    std::printf("| %s | %lld | %.3f | %.3f | %.3f | %.3f | %d | %d | %s | %d | %d (%s) | %s |\n", name.c_str(),
+    std::printf("| %s | %lld | %.3f | %.3f | %.3f | %.3f | %s | %d | %d | %s | %d | %d (%s) | %s |\n", name.c_str(),
       static_cast<long long>(input->GetNumberOfCells()), skeletonSeconds, seconds->GetTuple1(0), seconds->GetTuple1(1),
-      seconds->GetTuple1(2), Field(out, "NumberOfCharts"), Field(out, "NumberOfCorners"),
+      seconds->GetTuple1(2), Field(out, "UsedCurveSkeleton") ? "skeleton" : "world", Field(out, "NumberOfCharts"),
+      Field(out, "NumberOfCorners"),
       Field(out, "PolycubeValid") ? "yes" : "no", Field(out, "FlippedTriangles"),
       Field(world->GetOutput(0), "NumberOfCorners"), Field(world->GetOutput(0), "PolycubeValid") ? "yes" : "no",
       why.c_str());
