@@ -1,6 +1,7 @@
 #include "PolycubeDeformation.h"
 
 #include "PolycubeLabeling.h"
+#include "SegmentConnectivity.h"
 #include "UnionFind.h"
 
 #include <Eigen/SparseCholesky>
@@ -11,6 +12,11 @@
 
 namespace polycubehex
 {
+
+namespace
+{
+constexpr int RelaxationSweeps = 30;
+}
 
 PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& topology,
   const std::vector<int>& labels, const std::vector<Eigen::Matrix3d>& labelSpace)
@@ -128,10 +134,104 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
     }
   }
 
+  const double diagonal = BoundingBoxDiagonal(result.Coordinates);
+  auto flipped = [&](const std::vector<Vec3>& x, int t) {
+    const Triangle& tri = mesh.Triangles[t];
+    const Eigen::Vector3d a(x[tri[0]][0], x[tri[0]][1], x[tri[0]][2]);
+    const Eigen::Vector3d b(x[tri[1]][0], x[tri[1]][1], x[tri[1]][2]);
+    const Eigen::Vector3d c(x[tri[2]][0], x[tri[2]][1], x[tri[2]][2]);
+    return !((b - a).cross(c - a).dot(LabelDirection(labels[t])) > 1e-12 * diagonal * diagonal);
+  };
+
+  // Inside a chart the two in-plane coordinates of its interior vertices are not pinned by any plane. Relaxing
+  // them towards the mean of their neighbours (Tutte-like sweeps, the chart's boundary fixed) unfolds what the
+  // fit left folded beside a boundary or corner of a convex-enough chart, but folds non-convex ones: each
+  // chart keeps its relaxed vertices only if the triangles around them then flip less.
+  {
+    const CompressedRows& vertexTriangles = topology.GetVertexTriangles();
+    const CompressedRows& neighbours = topology.GetVertexNeighbors();
+    std::vector<int> chart;
+    WeightedGraph graph;
+    graph.Edges.reserve(3 * static_cast<size_t>(nt) / 2);
+    const CompressedRows& edgeTriangles = topology.GetEdgeTriangles();
+    for (int e = 0; e < topology.NumberOfEdges(); ++e)
+    {
+      if (edgeTriangles.RowSize(e) == 2)
+      {
+        graph.Edges.push_back({ edgeTriangles.RowBegin(e)[0], edgeTriangles.RowBegin(e)[1] });
+      }
+    }
+    const int charts = LabelComponents(graph, labels, chart);
+    std::vector<std::vector<int>> interior(charts);
+    for (int v = 0; v < np; ++v)
+    {
+      const int* begin = vertexTriangles.RowBegin(v);
+      bool one = vertexTriangles.RowSize(v) > 0;
+      for (const int* t = begin; t != vertexTriangles.RowEnd(v); ++t)
+      {
+        one = one && chart[*t] == chart[*begin];
+      }
+      if (one)
+      {
+        interior[chart[*begin]].push_back(v);
+      }
+    }
+    for (int c = 0; c < charts; ++c)
+    {
+      if (interior[c].empty())
+      {
+        continue;
+      }
+      std::vector<int> around; // the triangles whose flips the relaxation of this chart can change
+      for (int v : interior[c])
+      {
+        around.insert(around.end(), vertexTriangles.RowBegin(v), vertexTriangles.RowEnd(v));
+      }
+      std::sort(around.begin(), around.end());
+      around.erase(std::unique(around.begin(), around.end()), around.end());
+      auto flips = [&](const std::vector<Vec3>& x) {
+        int n = 0;
+        for (int t : around)
+        {
+          n += flipped(x, t) ? 1 : 0;
+        }
+        return n;
+      };
+      const int before = flips(result.Coordinates);
+      if (before == 0)
+      {
+        continue;
+      }
+      std::vector<Vec3> relaxed = result.Coordinates;
+      const int axis = labels[vertexTriangles.RowBegin(interior[c][0])[0]] / 2;
+      for (int sweep = 0; sweep < RelaxationSweeps; ++sweep)
+      {
+        for (int v : interior[c])
+        {
+          Vec3 mean{ 0.0, 0.0, 0.0 };
+          for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
+          {
+            for (int k = 0; k < 3; ++k)
+            {
+              mean[k] += relaxed[*w][k] / neighbours.RowSize(v);
+            }
+          }
+          for (int k = 0; k < 3; ++k)
+          {
+            relaxed[v][k] = k == axis ? relaxed[v][k] : mean[k];
+          }
+        }
+      }
+      if (flips(relaxed) < before)
+      {
+        result.Coordinates.swap(relaxed);
+      }
+    }
+  }
+
   auto point = [&](int v) {
     return Eigen::Vector3d(result.Coordinates[v][0], result.Coordinates[v][1], result.Coordinates[v][2]);
   };
-  const double diagonal = BoundingBoxDiagonal(result.Coordinates);
   std::vector<Eigen::Vector3d> normal(nt);
   for (int t = 0; t < nt; ++t)
   {
