@@ -148,8 +148,10 @@ def parabola():
 
 
 def torus():
-    """Torus with major radius 1 and tube radius 0.3: 64 x 24 periodic quads."""
-    n, m = 64, 24
+    """Torus with major radius 1 and tube radius 0.3: 66 x 26 periodic quads. Neither count is a multiple of 8,
+    so that no ring of grid edges lies exactly where two polycube labels tie (at 45 degrees): such exact ties
+    are a symmetry of the fixture, not of shapes, and zigzag the chart boundaries."""
+    n, m = 66, 26
     u = 2 * math.pi * np.arange(n) / n
     v = 2 * math.pi * np.arange(m) / m
     uu, vv = np.meshgrid(u, v, indexing="ij")

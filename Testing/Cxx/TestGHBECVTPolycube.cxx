@@ -163,6 +163,14 @@ void TestParabola(const std::string& data)
   }
 }
 
+void TestTorus(const std::string& data)
+{
+  // A polycube of a torus is a square ring: 4 outer and 4 inner walls, top and bottom; its skeleton is a cycle,
+  // around which the labeling must turn by quarter turns.
+  auto torus = filtertesting::ReadSurface(data + "/torus.vtp");
+  Expect(Build(torus, true), "torus", 10, 16);
+}
+
 double LabelBoundaryLength(const Polycube& p)
 {
   double length = 0.0;
@@ -291,6 +299,7 @@ int main(int argc, char* argv[])
   const std::string data = argv[1];
   TestBoxes(data);
   TestParabola(data);
+  TestTorus(data);
   TestLambda();
   TestDeterminismAndErrors(data);
   return testharness::Finish("TestGHBECVTPolycube");
