@@ -23,7 +23,8 @@ install_dependencies() {
   # conflicts with python3-vtk9, so it is unpacked into the build folder instead of installed.
   if [ ! -d /usr/lib/python3/dist-packages/paraview/modules ] && [ ! -d build/python3-paraview/usr ]; then
     mkdir -p build/python3-paraview
-    (cd build/python3-paraview && apt-get download -qq python3-paraview 2> /dev/null && dpkg -x python3-paraview_*.deb .)
+    (cd build/python3-paraview && apt-get download -qq python3-paraview 2> /dev/null && dpkg -x python3-paraview_*.deb .) ||
+      { echo "setup.sh: could not download and unpack python3-paraview into build/python3-paraview" >&2; exit 1; }
   fi
 }
 
