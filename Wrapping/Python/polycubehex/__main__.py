@@ -38,9 +38,9 @@ def _progress_bar(stage):
     shown = []
 
     def show(caller, event):
-        fraction = caller.GetProgress()
+        fraction = round(caller.GetProgress(), 3)
         if shown and fraction <= shown[-1]:
-            return  # VTK reports the end of an execution once more
+            return  # VTK reports the end of an execution once more; equal steps are not redrawn
         shown.append(fraction)
         filled = int(30 * fraction)
         sys.stderr.write(f"\r{stage:10s} [{'#' * filled}{'.' * (30 - filled)}] {100 * fraction:5.1f}%")
