@@ -151,17 +151,7 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
     const CompressedRows& vertexTriangles = topology.GetVertexTriangles();
     const CompressedRows& neighbours = topology.GetVertexNeighbors();
     std::vector<int> chart;
-    WeightedGraph graph;
-    graph.Edges.reserve(3 * static_cast<size_t>(nt) / 2);
-    const CompressedRows& edgeTriangles = topology.GetEdgeTriangles();
-    for (int e = 0; e < topology.NumberOfEdges(); ++e)
-    {
-      if (edgeTriangles.RowSize(e) == 2)
-      {
-        graph.Edges.push_back({ edgeTriangles.RowBegin(e)[0], edgeTriangles.RowBegin(e)[1] });
-      }
-    }
-    const int charts = LabelComponents(graph, labels, chart);
+    const int charts = LabelComponents(TriangleGraph(mesh, topology), labels, chart);
     std::vector<std::vector<int>> interior(charts);
     for (int v = 0; v < np; ++v)
     {
@@ -229,15 +219,9 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
     }
   }
 
-  auto point = [&](int v) {
-    return Eigen::Vector3d(result.Coordinates[v][0], result.Coordinates[v][1], result.Coordinates[v][2]);
-  };
-  std::vector<Eigen::Vector3d> normal(nt);
   for (int t = 0; t < nt; ++t)
   {
-    const Triangle& tri = mesh.Triangles[t];
-    normal[t] = (point(tri[1]) - point(tri[0])).cross(point(tri[2]) - point(tri[0]));
-    result.Flipped.push_back(normal[t].dot(LabelDirection(labels[t])) > 1e-12 * diagonal * diagonal ? 0 : 1);
+    result.Flipped.push_back(flipped(result.Coordinates, t) ? 1 : 0);
     result.FlippedTriangles += result.Flipped.back();
   }
   return result;

@@ -30,19 +30,7 @@ CompressedRows SkeletonAdjacency(const SkeletonGraph& skeleton)
     pairs.emplace_back(e[0], e[1]);
     pairs.emplace_back(e[1], e[0]);
   }
-  std::sort(pairs.begin(), pairs.end());
-  CompressedRows rows;
-  rows.Offsets.assign(skeleton.NumberOfPoints() + 1, 0);
-  for (const auto& p : pairs)
-  {
-    ++rows.Offsets[p.first + 1];
-    rows.Indices.push_back(p.second);
-  }
-  for (int r = 0; r < skeleton.NumberOfPoints(); ++r)
-  {
-    rows.Offsets[r + 1] += rows.Offsets[r];
-  }
-  return rows;
+  return CompressedRowsFromPairs(skeleton.NumberOfPoints(), pairs, false);
 }
 
 std::vector<SkeletonChain> DecomposeSkeleton(const SkeletonGraph& skeleton)

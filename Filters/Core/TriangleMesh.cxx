@@ -9,10 +9,7 @@
 namespace polycubehex
 {
 
-namespace
-{
-// Groups (row, value) pairs into sorted compressed rows.
-CompressedRows BuildRows(int numberOfRows, std::vector<std::pair<int, int>>& pairs, bool unique)
+CompressedRows CompressedRowsFromPairs(int numberOfRows, std::vector<std::pair<int, int>>& pairs, bool unique)
 {
   std::sort(pairs.begin(), pairs.end());
   if (unique)
@@ -33,7 +30,6 @@ CompressedRows BuildRows(int numberOfRows, std::vector<std::pair<int, int>>& pai
   }
   return rows;
 }
-} // namespace
 
 MeshTopology::MeshTopology(const TriangleMesh& mesh)
   : NumPoints(mesh.NumberOfPoints())
@@ -76,7 +72,7 @@ MeshTopology::MeshTopology(const TriangleMesh& mesh)
     this->TriangleEdgeIds[h.T][h.K] = e;
     edgeTriangle.emplace_back(e, h.T);
   }
-  this->EdgeTriangles = BuildRows(this->NumberOfEdges(), edgeTriangle, false);
+  this->EdgeTriangles = CompressedRowsFromPairs(this->NumberOfEdges(), edgeTriangle, false);
 
   std::vector<std::pair<int, int>> vertexTriangle;
   vertexTriangle.reserve(3 * static_cast<size_t>(nt));
@@ -87,7 +83,7 @@ MeshTopology::MeshTopology(const TriangleMesh& mesh)
       vertexTriangle.emplace_back(v, t);
     }
   }
-  this->VertexTriangles = BuildRows(this->NumPoints, vertexTriangle, true);
+  this->VertexTriangles = CompressedRowsFromPairs(this->NumPoints, vertexTriangle, true);
 
   std::vector<std::pair<int, int>> vertexVertex;
   vertexVertex.reserve(2 * this->EdgeVertices.size());
@@ -96,7 +92,7 @@ MeshTopology::MeshTopology(const TriangleMesh& mesh)
     vertexVertex.emplace_back(e[0], e[1]);
     vertexVertex.emplace_back(e[1], e[0]);
   }
-  this->VertexNeighbors = BuildRows(this->NumPoints, vertexVertex, true);
+  this->VertexNeighbors = CompressedRowsFromPairs(this->NumPoints, vertexVertex, true);
 
   std::vector<std::pair<int, int>> triangleTriangle;
   triangleTriangle.reserve(3 * static_cast<size_t>(nt));
@@ -113,7 +109,7 @@ MeshTopology::MeshTopology(const TriangleMesh& mesh)
       }
     }
   }
-  this->TriangleEdgeNeighbors = BuildRows(nt, triangleTriangle, true);
+  this->TriangleEdgeNeighbors = CompressedRowsFromPairs(nt, triangleTriangle, true);
 }
 
 CompressedRows RingNeighborhoods(const CompressedRows& adjacency, int omega)
@@ -175,7 +171,7 @@ CompressedRows MeshTopology::TriangleRings(int omega) const
       }
     }
   }
-  CompressedRows vertexSharing = BuildRows(nt, pairs, true);
+  CompressedRows vertexSharing = CompressedRowsFromPairs(nt, pairs, true);
   return RingNeighborhoods(vertexSharing, omega);
 }
 

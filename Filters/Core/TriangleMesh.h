@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace polycubehex
@@ -42,6 +43,9 @@ struct CompressedRows
   const int* RowBegin(int r) const { return this->Indices.data() + this->Offsets[r]; }
   const int* RowEnd(int r) const { return this->Indices.data() + this->Offsets[r + 1]; }
 };
+
+/// Compressed rows from (row, value) pairs, which it sorts (and deduplicates when `unique`).
+CompressedRows CompressedRowsFromPairs(int numberOfRows, std::vector<std::pair<int, int>>& pairs, bool unique);
 
 /**
  * Edges and incidences of a triangle mesh. Edge e joins EdgeVertices[e][0] < EdgeVertices[e][1];

@@ -3,11 +3,11 @@
 //   BenchmarkCurveSkeleton [REPEATS] MODEL...
 // Each time is the best of REPEATS runs (default 3), in seconds of wall time.
 #include "../Cxx/FilterTesting.h"
+#include "BenchmarkMesh.h"
 #include "MeanCurvatureSkeleton.h"
 #include "vtkCurveSkeleton.h"
 
 #include <vtkCellArray.h>
-#include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
@@ -54,18 +54,7 @@ int main(int argc, char* argv[])
       continue;
     }
     // The same arrays for the bare call (the files are clean: no repair changes them).
-    polycubehex::TriangleMesh mesh;
-    mesh.Points.resize(surface->GetNumberOfPoints());
-    for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
-    {
-      surface->GetPoint(i, mesh.Points[i].data());
-    }
-    vtkNew<vtkIdList> ids;
-    for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
-    {
-      surface->GetCellPoints(c, ids);
-      mesh.Triangles.push_back({ int(ids->GetId(0)), int(ids->GetId(1)), int(ids->GetId(2)) });
-    }
+    const polycubehex::TriangleMesh mesh = ToTriangleMesh(surface);
     vtkIdType oursPoints = 0;
     const double ours = BestOf(repeats, [&]() {
       vtkNew<vtkCurveSkeleton> filter;

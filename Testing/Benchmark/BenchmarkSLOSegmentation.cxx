@@ -3,6 +3,7 @@
 // components of the raw clusters. Then a scaling table on one model refined and coarsened.
 //   BenchmarkSLOSegmentation [--segments L] [--no-pam] [--scaling MODEL] MODEL...
 #include "../Cxx/FilterTesting.h"
+#include "BenchmarkMesh.h"
 #include "Curvature.h"
 #include "SLOSegmentation.h"
 #include "SecondaryLaplacian.h"
@@ -11,7 +12,6 @@
 #include "SurfaceCheck.h"
 #include "vtkSLOSegmentation.h"
 
-#include <vtkIdList.h>
 #include <vtkLoopSubdivisionFilter.h>
 #include <vtkQuadricDecimation.h>
 #include <vtkTriangleFilter.h>
@@ -32,21 +32,9 @@ double Since(std::chrono::steady_clock::time_point start)
 
 bool ToMesh(vtkPolyData* surface, TriangleMesh& mesh)
 {
-  TriangleMesh raw;
-  raw.Points.resize(surface->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
-  {
-    surface->GetPoint(i, raw.Points[i].data());
-  }
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
-  {
-    surface->GetCellPoints(c, ids);
-    raw.Triangles.push_back({ int(ids->GetId(0)), int(ids->GetId(1)), int(ids->GetId(2)) });
-  }
   std::vector<int> source;
   SurfaceReport report;
-  return PrepareSurface(raw, 0, mesh, source, report);
+  return PrepareSurface(ToTriangleMesh(surface), 0, mesh, source, report);
 }
 
 struct Row

@@ -90,19 +90,9 @@ Outcome Apply(vtkPolyData* input)
 
 void ExpectError(vtkPolyData* input, const std::string& text)
 {
-  const Outcome o = Apply(input);
-  if (!o.Messages->ErrorMentions(text))
-  {
-    std::cout << "expected an error mentioning \"" << text << "\", got:\n";
-    for (const auto& e : o.Messages->Errors)
-    {
-      std::cout << e << "\n";
-    }
-  }
-  CHECK(o.Messages->ErrorMentions(text));
-  CHECK(!o.Succeeded);
-  CHECK_EQUAL(o.SkeletonPoints, vtkIdType(0));
-  CHECK_EQUAL(o.SurfacePoints, vtkIdType(0));
+  vtkNew<vtkCurveSkeleton> filter;
+  filter->SetInputData(input);
+  CHECK(filtertesting::FailsWith(filter, text));
 }
 
 void ExpectRepaired(vtkPolyData* input, const std::string& warning)
