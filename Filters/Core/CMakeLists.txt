@@ -9,6 +9,7 @@ add_library(PolycubeHexCore STATIC
   Polycube.cxx
   PolycubeDeformation.cxx
   PolycubeLabeling.cxx
+  PolycubeUntangling.cxx
   SecondaryLaplacian.cxx
   SegmentConnectivity.cxx
   SLOSegmentation.cxx

@@ -1,6 +1,7 @@
 #include "PolycubeDeformation.h"
 
 #include "PolycubeLabeling.h"
+#include "PolycubeUntangling.h"
 #include "SegmentConnectivity.h"
 #include "UnionFind.h"
 
@@ -16,6 +17,7 @@ namespace polycubehex
 namespace
 {
 constexpr int RelaxationSweeps = 30;
+constexpr int UntanglingSweeps = 50;
 }
 
 PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& topology,
@@ -135,12 +137,9 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
   }
 
   const double diagonal = BoundingBoxDiagonal(result.Coordinates);
+  const double flipThreshold = 1e-12 * diagonal * diagonal;
   auto flipped = [&](const std::vector<Vec3>& x, int t) {
-    const Triangle& tri = mesh.Triangles[t];
-    const Eigen::Vector3d a(x[tri[0]][0], x[tri[0]][1], x[tri[0]][2]);
-    const Eigen::Vector3d b(x[tri[1]][0], x[tri[1]][1], x[tri[1]][2]);
-    const Eigen::Vector3d c(x[tri[2]][0], x[tri[2]][1], x[tri[2]][2]);
-    return !((b - a).cross(c - a).dot(LabelDirection(labels[t])) > 1e-12 * diagonal * diagonal);
+    return !(SignedPolycubeArea(mesh, labels, x, t) > flipThreshold);
   };
 
   // Inside a chart the two in-plane coordinates of its interior vertices are not pinned by any plane. Relaxing
@@ -219,6 +218,7 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
     }
   }
 
+  UntanglePolycube(mesh, topology, labels, flipThreshold, UntanglingSweeps, result.Coordinates);
   for (int t = 0; t < nt; ++t)
   {
     result.Flipped.push_back(flipped(result.Coordinates, t) ? 1 : 0);

@@ -171,6 +171,14 @@ void TestTorus(const std::string& data)
   Expect(Build(torus, true), "torus", 10, 16);
 }
 
+void TestJunctions(const std::string& data)
+{
+  // Three arms in a plane: the simplest polycube is a T-shaped prism, 2 T-shaped faces and 8 walls, 16 corners.
+  // Its faces are not convex: the fit folds triangles at the concave corners until the untangling unfolds them.
+  Expect(Build(filtertesting::ReadSurface(data + "/t_junction.vtp"), true), "t_junction", 10, 16);
+  Expect(Build(filtertesting::ReadSurface(data + "/y_tubes.vtp"), true), "y_tubes", 10, 16);
+}
+
 double LabelBoundaryLength(const Polycube& p)
 {
   double length = 0.0;
@@ -300,6 +308,7 @@ int main(int argc, char* argv[])
   TestBoxes(data);
   TestParabola(data);
   TestTorus(data);
+  TestJunctions(data);
   TestLambda();
   TestDeterminismAndErrors(data);
   return testharness::Finish("TestGHBECVTPolycube");

@@ -1,0 +1,98 @@
+// PolycubeUntangling: a vertex dragged out of its star's kernel comes back inside it along its free axes only,
+// inside a chart (two free axes) and on a polycube edge (one), and a corner (no free axis) never moves.
+#include "PolycubeUntangling.h"
+#include "TestHarness.h"
+
+using namespace polycubehex;
+
+namespace
+{
+// A strip of n × n quads (two triangles each) bent over the edge x = 2, z = 1: columns s ≤ 2 lie on the +Z face
+// z = 1, columns s ≥ 2 on the +X face x = 2, both oriented along their label.
+void BentStrip(int n, TriangleMesh& mesh, std::vector<int>& labels)
+{
+  auto id = [n](int s, int y) { return s * (n + 1) + y; };
+  for (int s = 0; s <= n; ++s)
+  {
+    for (int y = 0; y <= n; ++y)
+    {
+      mesh.Points.push_back(s <= 2 ? Vec3{ double(s), double(y), 1.0 } : Vec3{ 2.0, double(y), 1.0 - (s - 2) });
+    }
+  }
+  for (int s = 0; s < n; ++s)
+  {
+    for (int y = 0; y < n; ++y)
+    {
+      const int label = s < 2 ? 4 : 0;
+      mesh.Triangles.push_back({ id(s, y), id(s + 1, y), id(s + 1, y + 1) });
+      mesh.Triangles.push_back({ id(s, y), id(s + 1, y + 1), id(s, y + 1) });
+      labels.push_back(label);
+      labels.push_back(label);
+    }
+  }
+}
+
+int Flipped(const TriangleMesh& mesh, const std::vector<int>& labels, const std::vector<Vec3>& x)
+{
+  int n = 0;
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    n += SignedPolycubeArea(mesh, labels, x, t) <= 0.0 ? 1 : 0;
+  }
+  return n;
+}
+} // namespace
+
+int main()
+{
+  TriangleMesh mesh;
+  std::vector<int> labels;
+  BentStrip(4, mesh, labels);
+  const MeshTopology topology(mesh);
+  CHECK_EQUAL(Flipped(mesh, labels, mesh.Points), 0);
+
+  // Inside the +Z face: vertex (s = 1, y = 2) dragged across its neighbours.
+  {
+    std::vector<Vec3> x = mesh.Points;
+    const int v = 1 * 5 + 2;
+    x[v] = { 2.4, 1.6, 1.0 };
+    CHECK(Flipped(mesh, labels, x) > 0);
+    CHECK_EQUAL(UntanglePolycube(mesh, topology, labels, 0.0, 10, x), 0);
+    CHECK_EQUAL(Flipped(mesh, labels, x), 0);
+    CHECK_EQUAL(x[v][2], 1.0); // the plane coordinate is fixed
+  }
+  // On the polycube edge x = 2, z = 1: vertex (s = 2, y = 2) dragged past its neighbour along y.
+  {
+    std::vector<Vec3> x = mesh.Points;
+    const int v = 2 * 5 + 2;
+    x[v][1] = 2.9;
+    x[2 * 5 + 3][1] = 2.8;
+    const int before = Flipped(mesh, labels, x);
+    CHECK(before > 0);
+    CHECK_EQUAL(UntanglePolycube(mesh, topology, labels, 0.0, 10, x), 0);
+    CHECK_EQUAL(x[v][0], 2.0);
+    CHECK_EQUAL(x[v][2], 1.0);
+    CHECK(x[2 * 5 + 1][1] < x[v][1] && x[v][1] < x[2 * 5 + 3][1]); // back in order along the edge
+  }
+  // A vertex fixed on all three axes (labels of all three axes around it) is never moved.
+  {
+    std::vector<int> corner = labels;
+    std::vector<Vec3> x = mesh.Points;
+    const int v = 2 * 5 + 2;
+    for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+    {
+      for (int w : mesh.Triangles[t])
+      {
+        if (w == v && corner[t] == 4 && mesh.Triangles[t][0] == 1 * 5 + 1)
+        {
+          corner[t] = 2; // a +Y triangle at the vertex: every axis is now fixed there
+        }
+      }
+    }
+    x[v][1] = 2.9;
+    const Vec3 before = x[v];
+    UntanglePolycube(mesh, topology, corner, 0.0, 10, x);
+    CHECK(x[v] == before);
+  }
+  return testharness::Finish("TestPolycubeUntangling");
+}
