@@ -1,6 +1,7 @@
 set(classes
   vtkCurveSkeleton
   vtkGHBECVTPolycube
+  vtkPolycubeHexMesher
   vtkSLOSegmentation)
 set(private_headers
   vtkPolycubeHexSurface.h)

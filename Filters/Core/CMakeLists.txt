@@ -3,12 +3,19 @@
 add_library(PolycubeHexCore STATIC
   BoundaryEnhancedCVT.cxx
   Curvature.cxx
+  HexMesh.cxx
+  HexMesher.cxx
+  HexSmoothing.cxx
   KMedoids.cxx
   LabelSpace.cxx
   MeanCurvatureSkeleton.cxx
+  ParametricMapping.cxx
+  Pillowing.cxx
   Polycube.cxx
   PolycubeDeformation.cxx
+  PolycubeGrid.cxx
   PolycubeLabeling.cxx
+  PolycubeQuantization.cxx
   PolycubeUntangling.cxx
   SecondaryLaplacian.cxx
   SegmentConnectivity.cxx
@@ -17,6 +24,7 @@ add_library(PolycubeHexCore STATIC
   SkeletonGraph.cxx
   SpectralEmbedding.cxx
   SurfaceCheck.cxx
+  SurfaceProjection.cxx
   TriangleMesh.cxx)
 set_target_properties(PolycubeHexCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(PolycubeHexCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")

@@ -1,0 +1,139 @@
+#include "HexMesh.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace polycubehex
+{
+
+namespace
+{
+// The three edges leaving each corner, in right-handed order.
+constexpr int CornerEdges[8][3] = { { 1, 3, 4 }, { 2, 0, 5 }, { 3, 1, 6 }, { 0, 2, 7 }, { 7, 5, 0 }, { 4, 6, 1 },
+  { 5, 7, 2 }, { 6, 4, 3 } };
+// Faces with outward normals.
+constexpr int Faces[6][4] = { { 0, 3, 2, 1 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 }, { 1, 2, 6, 5 }, { 2, 3, 7, 6 },
+  { 3, 0, 4, 7 } };
+constexpr int Edges[12][2] = { { 0, 1 }, { 1, 2 }, { 2, 3 }, { 3, 0 }, { 4, 5 }, { 5, 6 }, { 6, 7 }, { 7, 4 },
+  { 0, 4 }, { 1, 5 }, { 2, 6 }, { 3, 7 } };
+
+Eigen::Vector3d V(const Vec3& p)
+{
+  return Eigen::Vector3d(p[0], p[1], p[2]);
+}
+} // namespace
+
+double HexScaledJacobian(const std::array<Vec3, 8>& corners)
+{
+  double worst = 1.0;
+  for (int c = 0; c < 8; ++c)
+  {
+    const Eigen::Vector3d p = V(corners[c]);
+    const Eigen::Vector3d e1 = V(corners[CornerEdges[c][0]]) - p;
+    const Eigen::Vector3d e2 = V(corners[CornerEdges[c][1]]) - p;
+    const Eigen::Vector3d e3 = V(corners[CornerEdges[c][2]]) - p;
+    const double lengths = e1.norm() * e2.norm() * e3.norm();
+    const double value = lengths > 0.0 ? e1.dot(e2.cross(e3)) / lengths : -1.0;
+    worst = std::min(worst, value);
+  }
+  return worst;
+}
+
+double HexScaledJacobian(const HexMesh& mesh, int hex)
+{
+  std::array<Vec3, 8> corners;
+  for (int c = 0; c < 8; ++c)
+  {
+    corners[c] = mesh.Points[mesh.Hexes[hex][c]];
+  }
+  return HexScaledJacobian(corners);
+}
+
+double HexVolume(const HexMesh& mesh, int hex)
+{
+  // Divergence theorem over the 6 faces, each split into two triangles from its first vertex: exact for planar
+  // faces, and the same split gives a closed surface, so volumes of neighbouring hexes add up.
+  const Hex& h = mesh.Hexes[hex];
+  double volume = 0.0;
+  for (const auto& face : Faces)
+  {
+    const Eigen::Vector3d a = V(mesh.Points[h[face[0]]]);
+    for (int k = 1; k < 3; ++k)
+    {
+      const Eigen::Vector3d b = V(mesh.Points[h[face[k]]]), c = V(mesh.Points[h[face[k + 1]]]);
+      volume += a.dot(b.cross(c)) / 6.0;
+    }
+  }
+  return volume;
+}
+
+std::vector<Quad> BoundaryQuads(const HexMesh& mesh, std::vector<int>* hexOfQuad)
+{
+  std::map<std::array<int, 4>, std::pair<int, Quad>> faces; // sorted vertices -> (uses, first oriented face)
+  std::map<std::array<int, 4>, int> hexOf;
+  for (int hex = 0; hex < mesh.NumberOfHexes(); ++hex)
+  {
+    for (const auto& face : Faces)
+    {
+      Quad quad{ mesh.Hexes[hex][face[0]], mesh.Hexes[hex][face[1]], mesh.Hexes[hex][face[2]],
+        mesh.Hexes[hex][face[3]] };
+      std::array<int, 4> key = quad;
+      std::sort(key.begin(), key.end());
+      auto inserted = faces.emplace(key, std::make_pair(0, quad));
+      ++inserted.first->second.first;
+      if (inserted.second)
+      {
+        hexOf[key] = hex;
+      }
+    }
+  }
+  std::vector<Quad> quads;
+  if (hexOfQuad)
+  {
+    hexOfQuad->clear();
+  }
+  for (const auto& face : faces)
+  {
+    if (face.second.first == 1)
+    {
+      quads.push_back(face.second.second);
+      if (hexOfQuad)
+      {
+        hexOfQuad->push_back(hexOf[face.first]);
+      }
+    }
+  }
+  return quads;
+}
+
+CompressedRows VertexHexes(const HexMesh& mesh)
+{
+  std::vector<std::pair<int, int>> pairs;
+  for (int hex = 0; hex < mesh.NumberOfHexes(); ++hex)
+  {
+    for (int v : mesh.Hexes[hex])
+    {
+      pairs.emplace_back(v, hex);
+    }
+  }
+  return CompressedRowsFromPairs(mesh.NumberOfPoints(), pairs, true);
+}
+
+CompressedRows HexVertexNeighbors(const HexMesh& mesh)
+{
+  std::vector<std::pair<int, int>> pairs;
+  for (const Hex& h : mesh.Hexes)
+  {
+    for (const auto& edge : Edges)
+    {
+      pairs.emplace_back(h[edge[0]], h[edge[1]]);
+      pairs.emplace_back(h[edge[1]], h[edge[0]]);
+    }
+  }
+  return CompressedRowsFromPairs(mesh.NumberOfPoints(), pairs, true);
+}
+
+} // namespace polycubehex

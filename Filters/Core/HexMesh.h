@@ -1,0 +1,53 @@
+/**
+ * @file HexMesh.h
+ * @brief Plain-array all-hex mesh: points, hexahedra in VTK_HEXAHEDRON order, boundary quads, scaled Jacobian.
+ *
+ * Vertex order (VTK's): 0..3 the bottom face, counter-clockwise seen from the top, 4..7 the top face, 4 above 0.
+ * The scaled Jacobian here is the corner form of ALGORITHMS.md §4 (the minimum over the 8 corners of
+ * det[e1 e2 e3] / (|e1| |e2| |e3|)), what the smoothing guards; the reported quality is VTK's vtkMeshQuality.
+ */
+#ifndef PolycubeHex_HexMesh_h
+#define PolycubeHex_HexMesh_h
+
+#include "TriangleMesh.h"
+
+#include <array>
+#include <vector>
+
+namespace polycubehex
+{
+
+using Hex = std::array<int, 8>;
+using Quad = std::array<int, 4>;
+
+struct HexMesh
+{
+  std::vector<Vec3> Points;
+  std::vector<Hex> Hexes;
+
+  int NumberOfPoints() const { return static_cast<int>(this->Points.size()); }
+  int NumberOfHexes() const { return static_cast<int>(this->Hexes.size()); }
+};
+
+/// Scaled Jacobian of one hex from its 8 corner positions (1 for a cube, ≤ 0 when inverted at a corner).
+double HexScaledJacobian(const std::array<Vec3, 8>& corners);
+double HexScaledJacobian(const HexMesh& mesh, int hex);
+
+/// Signed volume of one hex (the mean of its corner tetrahedra; positive for a well-oriented hex).
+double HexVolume(const HexMesh& mesh, int hex);
+
+/**
+ * Faces used by exactly one hex, ordered so that their normal points out of the mesh.
+ * @param hexOfQuad when given, receives the hex of each quad.
+ */
+std::vector<Quad> BoundaryQuads(const HexMesh& mesh, std::vector<int>* hexOfQuad = nullptr);
+
+/// Hexes around each vertex.
+CompressedRows VertexHexes(const HexMesh& mesh);
+
+/// Vertices joined to each vertex by a hex edge, sorted.
+CompressedRows HexVertexNeighbors(const HexMesh& mesh);
+
+} // namespace polycubehex
+
+#endif

@@ -1,0 +1,44 @@
+/**
+ * @file HexMesher.h
+ * @brief From a valid polycube to an all-hex mesh of the shape (the end of the paper's §3): quantization,
+ * the grid filling the polycube, the parametric mapping back, pillowing, and smoothing.
+ *
+ * Preconditions: `input` is the closed surface, `polycube` its vertices on a valid polycube (same triangles,
+ * PolycubeDeformation / vtkGHBECVTPolycube), `labels` the polycube labels, CellSize > 0 in polycube units.
+ */
+#ifndef PolycubeHex_HexMesher_h
+#define PolycubeHex_HexMesher_h
+
+#include "HexSmoothing.h"
+#include "PolycubeQuantization.h"
+
+#include <string>
+
+namespace polycubehex
+{
+
+struct HexMesherParameters
+{
+  double CellSize = 0.0;
+  bool Pillowing = true;
+  double PillowDepth = 0.3; ///< of the mean boundary edge length
+  HexSmoothingParameters Smoothing;
+};
+
+struct HexMesherResult
+{
+  HexMesh Mesh;                    ///< on the shape
+  std::vector<Vec3> Parametric;    ///< per vertex, in polycube coordinates
+  std::vector<char> OnBoundary;    ///< per vertex
+  QuantizedPolycube Quantized;
+  int GridHexes = 0;               ///< before pillowing
+  std::string Error;               ///< names the stage and the reason; empty on success
+  double Seconds[4] = { 0, 0, 0, 0 }; ///< quantization + grid, mapping, pillowing, smoothing
+};
+
+HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>& polycube,
+  const std::vector<int>& labels, const HexMesherParameters& parameters, const ProgressCallback& progress = {});
+
+} // namespace polycubehex
+
+#endif

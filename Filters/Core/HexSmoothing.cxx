@@ -1,0 +1,187 @@
+#include "HexSmoothing.h"
+
+#include "Curvature.h"
+#include "SurfaceProjection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace polycubehex
+{
+
+namespace
+{
+// A polycube edge on a crease of the input sharper than this stays where the mapping put it, so that the
+// shape's sharp edges stay sharp; on a smooth part its vertices slide on the surface like the others.
+constexpr double CreaseAngle = 30.0;
+} // namespace
+
+int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, const MeshTopology& topology,
+  const HexSmoothingParameters& parameters, const ProgressCallback& progress)
+{
+  const int np = mesh.NumberOfPoints();
+  const CompressedRows hexes = VertexHexes(mesh);
+  const CompressedRows neighbours = HexVertexNeighbors(mesh);
+  auto worstAround = [&](int v) {
+    double worst = std::numeric_limits<double>::infinity();
+    for (const int* h = hexes.RowBegin(v); h != hexes.RowEnd(v); ++h)
+    {
+      worst = std::min(worst, HexScaledJacobian(mesh, *h));
+    }
+    return worst;
+  };
+  // Input triangles on a crease: an edge neighbour's normal turns by more than CreaseAngle.
+  const std::vector<Vec3> normals = TriangleNormals(input);
+  const CompressedRows& edgeNeighbours = topology.GetTriangleEdgeNeighbors();
+  std::vector<char> crease(input.NumberOfTriangles(), 0);
+  const double creaseCosine = std::cos(CreaseAngle * 3.14159265358979323846 / 180.0);
+  for (int t = 0; t < input.NumberOfTriangles(); ++t)
+  {
+    for (const int* u = edgeNeighbours.RowBegin(t); u != edgeNeighbours.RowEnd(t); ++u)
+    {
+      const double c = normals[t][0] * normals[*u][0] + normals[t][1] * normals[*u][1] + normals[t][2] * normals[*u][2];
+      crease[t] = crease[t] || c < creaseCosine;
+    }
+  }
+  auto movable = [&](int v) {
+    if (!map.OnBoundary[v])
+    {
+      return true;
+    }
+    if (!parameters.ProjectToSurface || map.Surface[v].Triangle < 0 || map.Faces[v] >= 3)
+    {
+      return false;
+    }
+    return map.Faces[v] == 1 || !crease[map.Surface[v].Triangle];
+  };
+  // Moves v to p (projected when on the boundary); keeps it when the worst Jacobian around v is not worse
+  // than `before` (strictly better when `strict`).
+  auto tryMove = [&](int v, const Vec3& p, double before, bool strict) {
+    const Vec3 previous = mesh.Points[v];
+    const SurfacePoint previousSurface = map.Surface[v];
+    if (map.OnBoundary[v])
+    {
+      map.Surface[v] = ProjectNear(input, topology, p, map.Surface[v].Triangle);
+      mesh.Points[v] = Evaluate(input, map.Surface[v]);
+    }
+    else
+    {
+      mesh.Points[v] = p;
+    }
+    const double after = worstAround(v);
+    if (strict ? after > before : after >= before)
+    {
+      return after;
+    }
+    mesh.Points[v] = previous;
+    map.Surface[v] = previousSurface;
+    return -std::numeric_limits<double>::infinity();
+  };
+  const int total = std::max(1, parameters.SmoothingIterations + parameters.OptimizationIterations);
+  int kept = 0;
+  for (int sweep = 0; sweep < parameters.SmoothingIterations; ++sweep)
+  {
+    for (int v = 0; v < np; ++v)
+    {
+      if (!movable(v))
+      {
+        continue;
+      }
+      Vec3 mean{ 0.0, 0.0, 0.0 };
+      int n = 0;
+      for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
+      {
+        if (map.OnBoundary[v] && !map.OnBoundary[*w])
+        {
+          continue;
+        }
+        for (int c = 0; c < 3; ++c)
+        {
+          mean[c] += mesh.Points[*w][c];
+        }
+        ++n;
+      }
+      if (n == 0)
+      {
+        continue;
+      }
+      for (double& x : mean)
+      {
+        x /= n;
+      }
+      kept += tryMove(v, mean, worstAround(v), false) > -std::numeric_limits<double>::infinity() ? 1 : 0;
+    }
+    ReportProgress(progress, double(sweep + 1) / total);
+  }
+
+  for (int iteration = 0; iteration < parameters.OptimizationIterations; ++iteration)
+  {
+    std::vector<int> active;
+    for (int h = 0; h < mesh.NumberOfHexes(); ++h)
+    {
+      if (HexScaledJacobian(mesh, h) < parameters.QualityThreshold)
+      {
+        active.insert(active.end(), mesh.Hexes[h].begin(), mesh.Hexes[h].end());
+      }
+    }
+    std::sort(active.begin(), active.end());
+    active.erase(std::unique(active.begin(), active.end()), active.end());
+    int moved = 0;
+    for (int v : active)
+    {
+      if (!movable(v))
+      {
+        continue;
+      }
+      double size = 0.0;
+      for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
+      {
+        double l2 = 0.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          l2 += (mesh.Points[*w][c] - mesh.Points[v][c]) * (mesh.Points[*w][c] - mesh.Points[v][c]);
+        }
+        size += std::sqrt(l2) / neighbours.RowSize(v);
+      }
+      const double before = worstAround(v);
+      const double h = 1e-4 * size;
+      Vec3 gradient{ 0.0, 0.0, 0.0 };
+      const Vec3 p = mesh.Points[v];
+      for (int c = 0; c < 3; ++c)
+      {
+        mesh.Points[v][c] = p[c] + h;
+        const double plus = worstAround(v);
+        mesh.Points[v][c] = p[c] - h;
+        const double minus = worstAround(v);
+        mesh.Points[v][c] = p[c];
+        gradient[c] = (plus - minus) / (2.0 * h);
+      }
+      const double norm = std::sqrt(gradient[0] * gradient[0] + gradient[1] * gradient[1] + gradient[2] * gradient[2]);
+      if (!(norm > 0.0))
+      {
+        continue;
+      }
+      for (double step = 0.2 * size; step > 1e-3 * size; step *= 0.5)
+      {
+        const Vec3 q{ p[0] + step * gradient[0] / norm, p[1] + step * gradient[1] / norm,
+          p[2] + step * gradient[2] / norm };
+        if (tryMove(v, q, before, true) > -std::numeric_limits<double>::infinity())
+        {
+          ++kept;
+          ++moved;
+          break;
+        }
+      }
+    }
+    ReportProgress(progress, double(parameters.SmoothingIterations + iteration + 1) / total);
+    if (moved == 0)
+    {
+      break;
+    }
+  }
+  ReportProgress(progress, 1.0);
+  return kept;
+}
+
+} // namespace polycubehex

@@ -1,0 +1,38 @@
+/**
+ * @file HexSmoothing.h
+ * @brief Optimization-based smoothing of a hex mesh that keeps it on the shape (the paper's last step).
+ *
+ * Smoothing sweeps (ALGORITHMS.md §4, as the authors' pipeline): an interior vertex moves to the mean of its
+ * edge neighbours, a boundary vertex inside a polycube face to the mean of its boundary neighbours and then
+ * back onto the input surface (SurfaceProjection.h); a move is kept only if the worst scaled Jacobian of the
+ * hexes around the vertex does not get worse. Boundary vertices on polycube edges and corners stay, so that the
+ * shape's features stay. Then optimization of the worst elements: every vertex of a hex below the quality
+ * threshold climbs the gradient (central differences) of the worst scaled Jacobian around it, with a halving
+ * line search, boundary moves projected, each step kept only if it improves.
+ *
+ * Preconditions: `map` describes `mesh` (same vertices); the surface points are on `input`.
+ */
+#ifndef PolycubeHex_HexSmoothing_h
+#define PolycubeHex_HexSmoothing_h
+
+#include "ParametricMapping.h"
+#include "Progress.h"
+
+namespace polycubehex
+{
+
+struct HexSmoothingParameters
+{
+  int SmoothingIterations = 30;
+  int OptimizationIterations = 30;
+  bool ProjectToSurface = true; ///< off: boundary vertices stay where the mapping put them
+  double QualityThreshold = 0.6; ///< hexes below this scaled Jacobian are optimized
+};
+
+/// @return the number of vertex moves kept.
+int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, const MeshTopology& topology,
+  const HexSmoothingParameters& parameters, const ProgressCallback& progress = {});
+
+} // namespace polycubehex
+
+#endif

@@ -1,0 +1,207 @@
+#include "vtkPolycubeHexMesher.h"
+
+#include "HexMesher.h"
+#include "vtkPolycubeHexSurface.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkDataSetSurfaceFilter.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkHausdorffDistancePointSetFilter.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkMeshQuality.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <chrono>
+#include <cmath>
+
+vtkStandardNewMacro(vtkPolycubeHexMesher);
+
+namespace
+{
+void BuildGrid(const polycubehex::HexMesh& mesh, const std::vector<polycubehex::Vec3>& points, vtkUnstructuredGrid* grid)
+{
+  vtkNew<vtkPoints> p;
+  p->SetDataTypeToDouble();
+  p->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    p->SetPoint(static_cast<vtkIdType>(i), points[i].data());
+  }
+  grid->SetPoints(p);
+  grid->Allocate(mesh.NumberOfHexes());
+  for (const polycubehex::Hex& hex : mesh.Hexes)
+  {
+    const vtkIdType ids[8] = { hex[0], hex[1], hex[2], hex[3], hex[4], hex[5], hex[6], hex[7] };
+    grid->InsertNextCell(VTK_HEXAHEDRON, 8, ids);
+  }
+}
+} // namespace
+
+vtkPolycubeHexMesher::vtkPolycubeHexMesher()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+int vtkPolycubeHexMesher::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkPolycubeHexMesher::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  vtkUnstructuredGrid* parametricOutput = vtkUnstructuredGrid::GetData(outputVector, 1);
+
+  polycubehex::CheckedSurface surface;
+  if (!polycubehex::ExtractCheckedSurface(this, input, surface))
+  {
+    return 0;
+  }
+  vtkDataArray* valid = input->GetFieldData()->GetArray("PolycubeValid");
+  vtkDataArray* coordinates = input->GetPointData()->GetArray("PolycubeCoordinates");
+  vtkDataArray* labelArray = surface.Cells->GetCellData()->GetArray("PolycubeLabel");
+  if (!valid || !coordinates || coordinates->GetNumberOfComponents() != 3 || !labelArray)
+  {
+    vtkErrorMacro("The input is not a polycube: it needs field data PolycubeValid, point data PolycubeCoordinates "
+                  "(3 components) and cell data PolycubeLabel; connect output 0 of vtkGHBECVTPolycube.");
+    return 0;
+  }
+  if (valid->GetTuple1(0) != 1.0)
+  {
+    std::string reasons;
+    if (auto* why = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("InvalidReasons")))
+    {
+      for (vtkIdType i = 0; i < why->GetNumberOfValues(); ++i)
+      {
+        reasons += (reasons.empty() ? ": " : "; ") + why->GetValue(i);
+      }
+    }
+    vtkErrorMacro("The input polycube is not valid (PolycubeValid = 0" << reasons
+                                                                       << "); no hex mesh is made from it.");
+    return 0;
+  }
+  const polycubehex::TriangleMesh& mesh = surface.Mesh;
+  std::vector<polycubehex::Vec3> polycube(mesh.NumberOfPoints());
+  for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    coordinates->GetTuple(surface.SourcePoint[v], polycube[v].data());
+  }
+  std::vector<int> labels(mesh.NumberOfTriangles());
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    labels[t] = static_cast<int>(labelArray->GetTuple1(t));
+    if (labels[t] < 0 || labels[t] > 5)
+    {
+      vtkErrorMacro("PolycubeLabel " << labels[t] << " of cell " << t << " is not in 0..5.");
+      return 0;
+    }
+  }
+
+  polycubehex::HexMesherParameters parameters;
+  const polycubehex::TriangleMesh polycubeSurface{ polycube, mesh.Triangles };
+  if (this->TargetNumberOfCells > 0)
+  {
+    parameters.CellSize = std::cbrt(std::abs(polycubehex::SignedVolume(polycubeSurface)) / this->TargetNumberOfCells);
+  }
+  else
+  {
+    parameters.CellSize = this->CellSize * polycubehex::BoundingBoxDiagonal(polycube);
+  }
+  parameters.Pillowing = this->Pillowing;
+  parameters.Smoothing.SmoothingIterations = this->SmoothingIterations;
+  parameters.Smoothing.OptimizationIterations = this->OptimizationIterations;
+  parameters.Smoothing.ProjectToSurface = this->ProjectToSurface;
+  this->UpdateProgress(0.05);
+  const polycubehex::HexMesherResult result = polycubehex::MeshPolycube(
+    mesh, polycube, labels, parameters, [this](double f) { this->UpdateProgress(0.05 + 0.85 * f); });
+  if (!result.Error.empty())
+  {
+    vtkErrorMacro("Hex meshing failed at " << result.Error << ".");
+    return 0;
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  BuildGrid(result.Mesh, result.Mesh.Points, output);
+  BuildGrid(result.Mesh, result.Parametric, parametricOutput);
+  polycubehex::AddVectors(output->GetPointData(), "ParametricCoordinates", result.Parametric);
+  polycubehex::AddVectors(parametricOutput->GetPointData(), "ParametricCoordinates", result.Parametric);
+
+  vtkNew<vtkMeshQuality> quality;
+  vtkNew<vtkUnstructuredGrid> copy;
+  copy->ShallowCopy(output);
+  quality->SetInputData(copy);
+  quality->SetHexQualityMeasureToScaledJacobian();
+  quality->SaveCellQualityOn();
+  quality->Update();
+  vtkDataArray* values = quality->GetOutput()->GetCellData()->GetArray("Quality");
+  vtkNew<vtkDoubleArray> scaledJacobian;
+  scaledJacobian->SetName("ScaledJacobian");
+  scaledJacobian->SetNumberOfTuples(output->GetNumberOfCells());
+  double minimum = 1.0, mean = 0.0;
+  int inverted = 0;
+  for (vtkIdType c = 0; c < output->GetNumberOfCells(); ++c)
+  {
+    const double q = values->GetTuple1(c);
+    scaledJacobian->SetValue(c, q);
+    minimum = std::min(minimum, q);
+    mean += q / output->GetNumberOfCells();
+    inverted += q <= 0.0 ? 1 : 0;
+  }
+  output->GetCellData()->AddArray(scaledJacobian);
+  output->GetCellData()->SetActiveScalars("ScaledJacobian");
+  parametricOutput->GetCellData()->AddArray(scaledJacobian);
+  this->UpdateProgress(0.95);
+
+  vtkNew<vtkDataSetSurfaceFilter> boundary;
+  boundary->SetInputData(copy);
+  vtkNew<vtkPolyData> inputSurface;
+  inputSurface->ShallowCopy(surface.Cells);
+  vtkNew<vtkHausdorffDistancePointSetFilter> hausdorff;
+  hausdorff->SetInputConnection(0, boundary->GetOutputPort());
+  hausdorff->SetInputData(1, inputSurface);
+  hausdorff->SetTargetDistanceMethodToPointToCell();
+  hausdorff->Update();
+  const double distance =
+    hausdorff->GetOutput(0)->GetFieldData()->GetArray("HausdorffDistance")->GetTuple1(0);
+  const double diagonal = polycubehex::BoundingBoxDiagonal(mesh.Points);
+  const double qualitySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  for (vtkFieldData* field : { output->GetFieldData(), parametricOutput->GetFieldData() })
+  {
+    polycubehex::AddFieldValues(field, "MinScaledJacobian", { minimum });
+    polycubehex::AddFieldValues(field, "MeanScaledJacobian", { mean });
+    polycubehex::AddFieldValue(field, "NumberOfInvertedCells", inverted);
+    polycubehex::AddFieldValues(field, "HausdorffDistance", { distance });
+    polycubehex::AddFieldValues(field, "RelativeHausdorffDistance", { diagonal > 0.0 ? distance / diagonal : 0.0 });
+    polycubehex::AddFieldValues(field, "CellSize", { parameters.CellSize });
+    polycubehex::AddFieldValue(field, "GridCells", result.GridHexes);
+    polycubehex::AddFieldValues(field, "Seconds",
+      { result.Seconds[0], result.Seconds[1], result.Seconds[2], result.Seconds[3], qualitySeconds });
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkPolycubeHexMesher::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "CellSize: " << this->CellSize << "\n";
+  os << indent << "TargetNumberOfCells: " << this->TargetNumberOfCells << "\n";
+  os << indent << "Pillowing: " << (this->Pillowing ? "On" : "Off") << "\n";
+  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "OptimizationIterations: " << this->OptimizationIterations << "\n";
+  os << indent << "ProjectToSurface: " << (this->ProjectToSurface ? "On" : "Off") << "\n";
+}

@@ -1,0 +1,102 @@
+/**
+ * @class   vtkPolycubeHexMesher
+ * @brief   All-hex mesh of a shape through its polycube: grid, parametric mapping, pillowing, smoothing.
+ *
+ * vtkPolycubeHexMesher takes the labelled surface of vtkGHBECVTPolycube (output 0, with `PolycubeValid` = 1),
+ * snaps the chart planes to an integer lattice of cell size h (keeping their order and at least one cell
+ * between distinct planes), fills the quantized polycube with axis-aligned unit hexes (the parametric-domain
+ * mesh), maps the grid's boundary vertices through the polycube triangle that holds them onto the input
+ * triangle (barycentric) and its interior by a discrete harmonic map, adds one pillow layer along the boundary
+ * (Pillowing), and smooths: Jacobian-guarded Laplacian sweeps with boundary vertices projected back onto the
+ * input surface, then gradient ascent on the worst elements' scaled Jacobian.
+ *
+ * Input: output 0 of vtkGHBECVTPolycube: a closed triangle surface with point data `PolycubeCoordinates`, cell
+ * data `PolycubeLabel` and field data `PolycubeValid` = 1. An invalid or missing polycube is an error.
+ *
+ * Output port 0 "Hex Mesh": a vtkUnstructuredGrid of VTK_HEXAHEDRON cells only, with cell data `ScaledJacobian`
+ * (vtkMeshQuality's HexScaledJacobian), point data `ParametricCoordinates`, field data `MinScaledJacobian`,
+ * `MeanScaledJacobian`, `NumberOfInvertedCells` (scaled Jacobian ≤ 0), `HausdorffDistance` (two-sided, point to
+ * cell, between the mesh boundary and the input, vtkHausdorffDistancePointSetFilter), `RelativeHausdorffDistance`
+ * (divided by the input's bounding-box diagonal), `CellSize`, `GridCells` (before pillowing) and `Seconds`
+ * (quantization and grid, mapping, pillowing, smoothing, quality).
+ * Output port 1 "Parametric Hex Mesh": the same hexes at `ParametricCoordinates` (polycube coordinates).
+ *
+ * Preconditions: the input comes from vtkGHBECVTPolycube unchanged (same triangles as its polycube surface).
+ */
+#ifndef vtkPolycubeHexMesher_h
+#define vtkPolycubeHexMesher_h
+
+#include "PolycubeHexFiltersModule.h" // for export macro
+#include "vtkUnstructuredGridAlgorithm.h"
+
+class POLYCUBEHEXFILTERS_EXPORT vtkPolycubeHexMesher : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkPolycubeHexMesher* New();
+  vtkTypeMacro(vtkPolycubeHexMesher, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** Edge length h of the grid cells, relative to the polycube's bounding-box diagonal. Default 0.05. */
+  vtkSetClampMacro(CellSize, double, 1e-4, 1.0);
+  vtkGetMacro(CellSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * When positive, h is chosen instead so that the polycube holds about this many grid cells (before
+   * pillowing), and CellSize is ignored. Default 0.
+   */
+  vtkSetClampMacro(TargetNumberOfCells, int, 0, VTK_INT_MAX);
+  vtkGetMacro(TargetNumberOfCells, int);
+  ///@}
+
+  ///@{
+  /** Add one layer of hexes along the boundary, so that no hex keeps two boundary faces. Default on. */
+  vtkSetMacro(Pillowing, bool);
+  vtkGetMacro(Pillowing, bool);
+  vtkBooleanMacro(Pillowing, bool);
+  ///@}
+
+  ///@{
+  /** Jacobian-guarded Laplacian smoothing sweeps. Default 30. */
+  vtkSetClampMacro(SmoothingIterations, int, 0, 10000);
+  vtkGetMacro(SmoothingIterations, int);
+  ///@}
+
+  ///@{
+  /** Rounds of gradient ascent on the scaled Jacobian of the worst hexes. Default 30. */
+  vtkSetClampMacro(OptimizationIterations, int, 0, 10000);
+  vtkGetMacro(OptimizationIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * Let boundary vertices inside polycube faces move during smoothing, projected back onto the input surface;
+   * off: the boundary stays where the parametric mapping put it. Default on.
+   */
+  vtkSetMacro(ProjectToSurface, bool);
+  vtkGetMacro(ProjectToSurface, bool);
+  vtkBooleanMacro(ProjectToSurface, bool);
+  ///@}
+
+protected:
+  vtkPolycubeHexMesher();
+  ~vtkPolycubeHexMesher() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double CellSize = 0.05;
+  int TargetNumberOfCells = 0;
+  bool Pillowing = true;
+  int SmoothingIterations = 30;
+  int OptimizationIterations = 30;
+  bool ProjectToSurface = true;
+
+private:
+  vtkPolycubeHexMesher(const vtkPolycubeHexMesher&) = delete;
+  void operator=(const vtkPolycubeHexMesher&) = delete;
+};
+
+#endif
