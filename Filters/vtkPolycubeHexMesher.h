@@ -37,7 +37,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /** Edge length h of the grid cells, relative to the polycube's bounding-box diagonal. Default 0.05. */
+  /** Edge length h of the grid cells, relative to the polycube's bounding-box diagonal. Default 0.03. */
   vtkSetClampMacro(CellSize, double, 1e-4, 1.0);
   vtkGetMacro(CellSize, double);
   ///@}
@@ -65,7 +65,7 @@ public:
   ///@}
 
   ///@{
-  /** Rounds of gradient ascent on the scaled Jacobian of the worst hexes. Default 30. */
+  /** Rounds of gradient ascent on the scaled Jacobian of the worst hexes (it stops early when no move helps). Default 100. */
   vtkSetClampMacro(OptimizationIterations, int, 0, 10000);
   vtkGetMacro(OptimizationIterations, int);
   ///@}
@@ -87,11 +87,11 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double CellSize = 0.05;
+  double CellSize = 0.03;
   int TargetNumberOfCells = 0;
   bool Pillowing = true;
   int SmoothingIterations = 30;
-  int OptimizationIterations = 30;
+  int OptimizationIterations = 100;
   bool ProjectToSurface = true;
 
 private:

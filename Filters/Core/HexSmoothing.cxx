@@ -15,6 +15,8 @@ namespace
 // A polycube edge on a crease of the input sharper than this stays where the mapping put it, so that the
 // shape's sharp edges stay sharp; on a smooth part its vertices slide on the surface like the others.
 constexpr double CreaseAngle = 30.0;
+// Sharpness k of the soft minimum −log Σ exp(−k J) / k that the optimization climbs.
+constexpr double SoftMinimumSharpness = 20.0;
 } // namespace
 
 int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, const MeshTopology& topology,
@@ -31,25 +33,38 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
     }
     return worst;
   };
-  // Input triangles on a crease: an edge neighbour's normal turns by more than CreaseAngle.
+  // Input triangles at a crease: the normal of a triangle sharing a vertex turns by more than CreaseAngle.
   const std::vector<Vec3> normals = TriangleNormals(input);
-  const CompressedRows& edgeNeighbours = topology.GetTriangleEdgeNeighbors();
+  const CompressedRows& vertexTriangles = topology.GetVertexTriangles();
   std::vector<char> crease(input.NumberOfTriangles(), 0);
   const double creaseCosine = std::cos(CreaseAngle * 3.14159265358979323846 / 180.0);
   for (int t = 0; t < input.NumberOfTriangles(); ++t)
   {
-    for (const int* u = edgeNeighbours.RowBegin(t); u != edgeNeighbours.RowEnd(t); ++u)
+    for (int corner : input.Triangles[t])
     {
-      const double c = normals[t][0] * normals[*u][0] + normals[t][1] * normals[*u][1] + normals[t][2] * normals[*u][2];
-      crease[t] = crease[t] || c < creaseCosine;
+      for (const int* u = vertexTriangles.RowBegin(corner); u != vertexTriangles.RowEnd(corner); ++u)
+      {
+        const double c =
+          normals[t][0] * normals[*u][0] + normals[t][1] * normals[*u][1] + normals[t][2] * normals[*u][2];
+        crease[t] = crease[t] || c < creaseCosine;
+      }
     }
   }
+  auto softAround = [&](int v) {
+    const double worst = worstAround(v);
+    double sum = 0.0;
+    for (const int* h = hexes.RowBegin(v); h != hexes.RowEnd(v); ++h)
+    {
+      sum += std::exp(-SoftMinimumSharpness * (HexScaledJacobian(mesh, *h) - worst));
+    }
+    return worst - std::log(sum) / SoftMinimumSharpness;
+  };
   auto movable = [&](int v) {
     if (!map.OnBoundary[v])
     {
       return true;
     }
-    if (!parameters.ProjectToSurface || map.Surface[v].Triangle < 0 || map.Faces[v] >= 3)
+    if (!parameters.ProjectToSurface || map.Surface[v].Triangle < 0)
     {
       return false;
     }
@@ -57,9 +72,8 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
   };
   // Moves v to p (projected when on the boundary); keeps it when the worst Jacobian around v is not worse
   // than `before` (strictly better when `strict`).
-  auto tryMove = [&](int v, const Vec3& p, double before, bool strict) {
-    const Vec3 previous = mesh.Points[v];
-    const SurfacePoint previousSurface = map.Surface[v];
+  // Puts v at p, projected onto the input when it is a boundary vertex.
+  auto place = [&](int v, const Vec3& p) {
     if (map.OnBoundary[v])
     {
       map.Surface[v] = ProjectNear(input, topology, p, map.Surface[v].Triangle);
@@ -69,6 +83,11 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
     {
       mesh.Points[v] = p;
     }
+  };
+  auto tryMove = [&](int v, const Vec3& p, double before, bool strict) {
+    const Vec3 previous = mesh.Points[v];
+    const SurfacePoint previousSurface = map.Surface[v];
+    place(v, p);
     const double after = worstAround(v);
     if (strict ? after > before : after >= before)
     {
@@ -144,16 +163,18 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
         }
         size += std::sqrt(l2) / neighbours.RowSize(v);
       }
-      const double before = worstAround(v);
+      // Climb a soft minimum of the hexes around v (the plain minimum has no useful gradient where two hexes
+      // tie); a step is kept when it raises the soft minimum without lowering the true one.
+      const double before = worstAround(v), softBefore = softAround(v);
       const double h = 1e-4 * size;
       Vec3 gradient{ 0.0, 0.0, 0.0 };
       const Vec3 p = mesh.Points[v];
       for (int c = 0; c < 3; ++c)
       {
         mesh.Points[v][c] = p[c] + h;
-        const double plus = worstAround(v);
+        const double plus = softAround(v);
         mesh.Points[v][c] = p[c] - h;
-        const double minus = worstAround(v);
+        const double minus = softAround(v);
         mesh.Points[v][c] = p[c];
         gradient[c] = (plus - minus) / (2.0 * h);
       }
@@ -162,16 +183,20 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
       {
         continue;
       }
+      const SurfacePoint surfaceBefore = map.Surface[v];
       for (double step = 0.2 * size; step > 1e-3 * size; step *= 0.5)
       {
         const Vec3 q{ p[0] + step * gradient[0] / norm, p[1] + step * gradient[1] / norm,
           p[2] + step * gradient[2] / norm };
-        if (tryMove(v, q, before, true) > -std::numeric_limits<double>::infinity())
+        place(v, q);
+        if (worstAround(v) >= before && softAround(v) > softBefore)
         {
           ++kept;
           ++moved;
           break;
         }
+        mesh.Points[v] = p;
+        map.Surface[v] = surfaceBefore;
       }
     }
     ReportProgress(progress, double(parameters.SmoothingIterations + iteration + 1) / total);

@@ -24,7 +24,7 @@ namespace polycubehex
 struct HexSmoothingParameters
 {
   int SmoothingIterations = 30;
-  int OptimizationIterations = 30;
+  int OptimizationIterations = 100;
   bool ProjectToSurface = true; ///< off: boundary vertices stay where the mapping put them
   double QualityThreshold = 0.6; ///< hexes below this scaled Jacobian are optimized
 };

@@ -9,7 +9,7 @@ function(polycubehex_filter_test name)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE PolycubeHex::Filters
     VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
-    VTK::IOXML VTK::IOGeometry VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
+    VTK::FiltersVerdict VTK::IOXML VTK::IOGeometry VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
     VTK::TestingRendering)
   vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
   add_test(NAME Filters.${name} COMMAND ${name} ${arg_ARGS})
@@ -37,6 +37,7 @@ polycubehex_filter_test(TestSLOSegmentationImage
   ARGS "${data_dir}" -V "${baseline_dir}/TestSLOSegmentationImage.png" -T "${temporary_dir}")
 set_tests_properties(Filters.TestSLOSegmentationImage PROPERTIES LABELS rendering)
 polycubehex_filter_test(TestGHBECVTPolycube ARGS "${data_dir}")
+polycubehex_filter_test(TestPolycubeHexMesher ARGS "${data_dir}")
 polycubehex_filter_test(TestGHBECVTPolycubeImage
   ARGS "${data_dir}" -V "${baseline_dir}/TestGHBECVTPolycubeImage.png" -T "${temporary_dir}")
 set_tests_properties(Filters.TestGHBECVTPolycubeImage PROPERTIES LABELS rendering)

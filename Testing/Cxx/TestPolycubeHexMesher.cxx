@@ -1,0 +1,289 @@
+// vtkPolycubeHexMesher on the Data models: all-hex, conforming meshes with no inverted hex, a closed manifold
+// boundary of the input's genus, scaled Jacobian ≥ 0.5, Hausdorff ≤ 1% of the diagonal, volume within 2%;
+// pillowing; field data against the cell data; determinism; progress; errors on what is not a valid polycube.
+#include "FilterTesting.h"
+#include "vtkGHBECVTPolycube.h"
+#include "vtkPolycubeHexMesher.h"
+
+#include <vtkCellData.h>
+#include <vtkCellTypes.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkMassProperties.h>
+#include <vtkMeshQuality.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkSphereSource.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace
+{
+constexpr int Faces[6][4] = { { 0, 3, 2, 1 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 }, { 1, 2, 6, 5 }, { 2, 3, 7, 6 },
+  { 3, 0, 4, 7 } };
+
+double Field(vtkDataObject* data, const char* name)
+{
+  vtkDataArray* a = data->GetFieldData()->GetArray(name);
+  return a ? a->GetTuple1(0) : std::nan("");
+}
+
+struct Measured
+{
+  vtkSmartPointer<vtkUnstructuredGrid> Mesh;
+  bool AllHexes = true;
+  int BoundaryFaces = 0;
+  int FacesUsedMoreThanTwice = 0;
+  int BoundaryEdgesNotShared = 0; ///< boundary-quad edges not used by exactly two boundary quads
+  int BoundaryEuler = 0;
+  int HexesWithTwoBoundaryFaces = 0;
+  double Volume = 0.0;
+};
+
+Measured Measure(vtkUnstructuredGrid* mesh)
+{
+  Measured m;
+  m.Mesh = mesh;
+  std::map<std::array<vtkIdType, 4>, std::vector<std::pair<vtkIdType, int>>> faces;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    m.AllHexes = m.AllHexes && mesh->GetCellType(c) == VTK_HEXAHEDRON;
+    const vtkIdType* ids;
+    vtkIdType n;
+    mesh->GetCellPoints(c, n, ids);
+    for (int f = 0; f < 6; ++f)
+    {
+      std::array<vtkIdType, 4> key{ ids[Faces[f][0]], ids[Faces[f][1]], ids[Faces[f][2]], ids[Faces[f][3]] };
+      std::sort(key.begin(), key.end());
+      faces[key].emplace_back(c, f);
+    }
+  }
+  std::map<std::pair<vtkIdType, vtkIdType>, int> edges;
+  std::set<vtkIdType> vertices;
+  std::map<vtkIdType, int> boundaryFacesOfHex;
+  for (const auto& face : faces)
+  {
+    if (face.second.size() > 2)
+    {
+      ++m.FacesUsedMoreThanTwice;
+    }
+    if (face.second.size() != 1)
+    {
+      continue;
+    }
+    ++m.BoundaryFaces;
+    ++boundaryFacesOfHex[face.second[0].first];
+    const vtkIdType* ids;
+    vtkIdType n;
+    mesh->GetCellPoints(face.second[0].first, n, ids);
+    for (int k = 0; k < 4; ++k)
+    {
+      const vtkIdType a = ids[Faces[face.second[0].second][k]], b = ids[Faces[face.second[0].second][(k + 1) % 4]];
+      ++edges[{ std::min(a, b), std::max(a, b) }];
+      vertices.insert(a);
+    }
+  }
+  for (const auto& e : edges)
+  {
+    m.BoundaryEdgesNotShared += e.second == 2 ? 0 : 1;
+  }
+  for (const auto& h : boundaryFacesOfHex)
+  {
+    m.HexesWithTwoBoundaryFaces += h.second >= 2 ? 1 : 0;
+  }
+  m.BoundaryEuler = static_cast<int>(vertices.size()) - static_cast<int>(edges.size()) + m.BoundaryFaces;
+  vtkNew<vtkMeshQuality> quality;
+  quality->SetInputData(mesh);
+  quality->SetHexQualityMeasureToVolume();
+  quality->Update();
+  vtkDataArray* volumes = quality->GetOutput()->GetCellData()->GetArray("Quality");
+  for (vtkIdType c = 0; c < volumes->GetNumberOfTuples(); ++c)
+  {
+    m.Volume += volumes->GetTuple1(c);
+  }
+  return m;
+}
+
+double SurfaceVolume(vtkPolyData* surface)
+{
+  vtkNew<vtkMassProperties> mass;
+  mass->SetInputData(surface);
+  mass->Update();
+  return mass->GetVolume();
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> HexMesh(vtkPolyData* input, const std::function<void(vtkPolycubeHexMesher*)>& set = {})
+{
+  vtkNew<vtkGHBECVTPolycube> polycube;
+  polycube->SetInputData(input);
+  vtkNew<vtkPolycubeHexMesher> mesher;
+  mesher->SetInputConnection(polycube->GetOutputPort(0));
+  if (set)
+  {
+    set(mesher);
+  }
+  mesher->Update();
+  return mesher->GetOutput(0);
+}
+
+void TestModel(const std::string& data, const std::string& name, int genus, double cellSize)
+{
+  auto input = filtertesting::ReadSurface(data + "/" + name + ".vtp");
+  const Measured m = Measure(HexMesh(input, [cellSize](vtkPolycubeHexMesher* m) { m->SetCellSize(cellSize); }));
+  vtkUnstructuredGrid* mesh = m.Mesh;
+  const double volume = SurfaceVolume(input);
+  std::cout << name << ": " << mesh->GetNumberOfCells() << " hexes, scaled Jacobian min "
+            << Field(mesh, "MinScaledJacobian") << " mean " << Field(mesh, "MeanScaledJacobian") << ", inverted "
+            << Field(mesh, "NumberOfInvertedCells") << ", Hausdorff " << Field(mesh, "RelativeHausdorffDistance")
+            << " of the diagonal, volume " << m.Volume << " vs " << volume << ", boundary Euler " << m.BoundaryEuler
+            << "\n";
+  CHECK(mesh->GetNumberOfCells() > 0);
+  CHECK(m.AllHexes);
+  CHECK_EQUAL(Field(mesh, "NumberOfInvertedCells"), 0.0);
+  CHECK(Field(mesh, "MinScaledJacobian") >= 0.5);
+  CHECK(Field(mesh, "RelativeHausdorffDistance") <= 0.01);
+  CHECK(std::abs(m.Volume - volume) <= 0.02 * volume);
+  // Conforming: every face is shared by two hexes or on the boundary, and the boundary is a closed manifold
+  // quad surface with the input's Euler characteristic (an unmatched face inside would break both).
+  CHECK_EQUAL(m.FacesUsedMoreThanTwice, 0);
+  CHECK_EQUAL(m.BoundaryEdgesNotShared, 0);
+  CHECK_EQUAL(m.BoundaryEuler, 2 - 2 * genus);
+  CHECK_EQUAL(m.HexesWithTwoBoundaryFaces, 0); // pillowing is on by default
+  // The field data are the cell data's own figures.
+  vtkDataArray* sj = mesh->GetCellData()->GetArray("ScaledJacobian");
+  CHECK(sj != nullptr);
+  double minimum = 1.0, mean = 0.0;
+  for (vtkIdType c = 0; sj && c < sj->GetNumberOfTuples(); ++c)
+  {
+    minimum = std::min(minimum, sj->GetTuple1(c));
+    mean += sj->GetTuple1(c) / sj->GetNumberOfTuples();
+  }
+  CHECK_NEAR(Field(mesh, "MinScaledJacobian"), minimum, 1e-12);
+  CHECK_NEAR(Field(mesh, "MeanScaledJacobian"), mean, 1e-9);
+  vtkDataArray* parametric = mesh->GetPointData()->GetArray("ParametricCoordinates");
+  CHECK(parametric && parametric->GetNumberOfComponents() == 3 && parametric->GetNumberOfTuples() == mesh->GetNumberOfPoints());
+}
+
+void TestPillowing(const std::string& data)
+{
+  auto box = filtertesting::ReadSurface(data + "/box.vtp");
+  const Measured with = Measure(HexMesh(box));
+  const Measured without = Measure(HexMesh(box, [](vtkPolycubeHexMesher* m) { m->PillowingOff(); }));
+  std::cout << "box: hexes with two or more boundary faces: " << with.HexesWithTwoBoundaryFaces << " with pillowing, "
+            << without.HexesWithTwoBoundaryFaces << " without\n";
+  CHECK_EQUAL(with.HexesWithTwoBoundaryFaces, 0);
+  // Without pillowing every grid hex along the box's 12 edges has two or three boundary faces.
+  CHECK(without.HexesWithTwoBoundaryFaces >= 12);
+  CHECK(without.AllHexes);
+  CHECK_EQUAL(Field(without.Mesh, "NumberOfInvertedCells"), 0.0);
+  // The pillow layer: one hex per boundary quad of the grid.
+  CHECK_EQUAL(with.Mesh->GetNumberOfCells(), without.Mesh->GetNumberOfCells() + without.BoundaryFaces);
+}
+
+void TestCellSize(const std::string& data)
+{
+  auto lBlock = filtertesting::ReadSurface(data + "/l_block.vtp");
+  auto coarse = HexMesh(lBlock, [](vtkPolycubeHexMesher* m) { m->SetCellSize(0.06); });
+  auto fine = HexMesh(lBlock, [](vtkPolycubeHexMesher* m) { m->SetCellSize(0.03); });
+  // Halving h multiplies the grid cells by about 8.
+  const double ratio = Field(fine, "GridCells") / Field(coarse, "GridCells");
+  std::cout << "l_block grid cells: " << Field(coarse, "GridCells") << " at h = 0.06, " << Field(fine, "GridCells")
+            << " at 0.03 (ratio " << ratio << ")\n";
+  CHECK(ratio > 5.0 && ratio < 11.0);
+  auto target = HexMesh(lBlock, [](vtkPolycubeHexMesher* m) { m->SetTargetNumberOfCells(2000); });
+  std::cout << "l_block with TargetNumberOfCells 2000: " << Field(target, "GridCells") << " grid cells\n";
+  CHECK(Field(target, "GridCells") > 1000 && Field(target, "GridCells") < 3000);
+}
+
+void TestDeterminism(const std::string& data)
+{
+  auto torus = filtertesting::ReadSurface(data + "/torus.vtp");
+  auto a = HexMesh(torus), b = HexMesh(torus);
+  bool same = a->GetNumberOfPoints() == b->GetNumberOfPoints() && a->GetNumberOfCells() == b->GetNumberOfCells();
+  for (vtkIdType p = 0; same && p < a->GetNumberOfPoints(); ++p)
+  {
+    double x[3], y[3];
+    a->GetPoint(p, x);
+    b->GetPoint(p, y);
+    same = x[0] == y[0] && x[1] == y[1] && x[2] == y[2];
+  }
+  CHECK(same);
+}
+
+void TestProgressAndErrors(const std::string& data)
+{
+  auto box = filtertesting::ReadSurface(data + "/box.vtp");
+  vtkNew<vtkGHBECVTPolycube> polycube;
+  polycube->SetInputData(box);
+  vtkNew<vtkPolycubeHexMesher> mesher;
+  mesher->SetInputConnection(polycube->GetOutputPort(0));
+  vtkNew<filtertesting::ProgressRecorder> progress;
+  mesher->AddObserver(vtkCommand::ProgressEvent, progress);
+  mesher->Update();
+  CHECK(progress->Values.size() >= 10);
+  CHECK(std::is_sorted(progress->Values.begin(), progress->Values.end()));
+  CHECK_EQUAL(progress->Values.back(), 1.0);
+  // Port 1: the same hexes on the polycube, with vertices at the parametric coordinates.
+  vtkUnstructuredGrid* parametric = mesher->GetOutput(1);
+  CHECK_EQUAL(parametric->GetNumberOfCells(), mesher->GetOutput(0)->GetNumberOfCells());
+  double x[3], q[3];
+  parametric->GetPoint(0, x);
+  mesher->GetOutput(0)->GetPointData()->GetArray("ParametricCoordinates")->GetTuple(0, q);
+  CHECK(x[0] == q[0] && x[1] == q[1] && x[2] == q[2]);
+
+  // Not a polycube: a plain sphere.
+  vtkNew<vtkSphereSource> sphere;
+  sphere->Update();
+  vtkNew<vtkPolycubeHexMesher> plain;
+  plain->SetInputData(sphere->GetOutput());
+  CHECK(filtertesting::FailsWith(plain, "connect output 0 of vtkGHBECVTPolycube"));
+  // An invalid polycube: the same labelled box, marked invalid.
+  vtkNew<vtkPolyData> invalid;
+  invalid->DeepCopy(polycube->GetOutput(0));
+  invalid->GetFieldData()->GetArray("PolycubeValid")->SetTuple1(0, 0);
+  vtkNew<vtkPolycubeHexMesher> rejecting;
+  rejecting->SetInputData(invalid);
+  CHECK(filtertesting::FailsWith(rejecting, "The input polycube is not valid"));
+  // Labels out of range.
+  vtkNew<vtkPolyData> badLabels;
+  badLabels->DeepCopy(polycube->GetOutput(0));
+  badLabels->GetCellData()->GetArray("PolycubeLabel")->SetTuple1(3, 7);
+  vtkNew<vtkPolycubeHexMesher> rejectingLabels;
+  rejectingLabels->SetInputData(badLabels);
+  CHECK(filtertesting::FailsWith(rejectingLabels, "is not in 0..5"));
+  // Empty input: the shared check.
+  vtkNew<vtkPolyData> empty;
+  vtkNew<vtkPolycubeHexMesher> rejectingEmpty;
+  rejectingEmpty->SetInputData(empty);
+  CHECK(filtertesting::FailsWith(rejectingEmpty, "empty"));
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::cout << "usage: TestPolycubeHexMesher DATA_DIR\n";
+    return 1;
+  }
+  const std::string data = argv[1];
+  // The default cell size on the boxes; on the tubes (radius 0.2 to 0.3 for a diagonal of 3 to 4) a cell of 1.5%
+  // of the diagonal, so that the flat boundary quads lose less than 2% of the volume (their sagitta ~ h² / 8r).
+  TestModel(data, "box", 0, 0.03);
+  TestModel(data, "l_block", 0, 0.03);
+  TestModel(data, "parabola", 0, 0.015);
+  TestModel(data, "t_junction", 0, 0.015);
+  TestModel(data, "y_tubes", 0, 0.015);
+  TestModel(data, "torus", 1, 0.015);
+  TestPillowing(data);
+  TestCellSize(data);
+  TestDeterminism(data);
+  TestProgressAndErrors(data);
+  return testharness::Finish("TestPolycubeHexMesher");
+}
