@@ -10,4 +10,5 @@ paraview_add_plugin(PolycubeHex
   SERVER_MANAGER_XML
     CurveSkeleton.xml
     SLOSegmentation.xml
-    GHBECVTPolycube.xml)
+    GHBECVTPolycube.xml
+    PolycubeHexMesher.xml)

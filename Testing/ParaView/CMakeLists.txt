@@ -18,12 +18,15 @@ add_test(NAME ParaView.TestSLOSegmentationPlugin
 add_test(NAME ParaView.TestGHBECVTPolycubePlugin
   COMMAND "${POLYCUBEHEX_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestGHBECVTPolycubePlugin.py"
     "${plugin}" "${POLYCUBEHEX_DATA_DIR}")
+add_test(NAME ParaView.TestPolycubeHexMesherPlugin
+  COMMAND "${POLYCUBEHEX_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPolycubeHexMesherPlugin.py"
+    "${plugin}" "${POLYCUBEHEX_DATA_DIR}")
 add_test(NAME ParaView.TestCurveSkeletonPluginImage
   COMMAND "${POLYCUBEHEX_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestCurveSkeletonPluginImage.py"
     "${plugin}" "${POLYCUBEHEX_DATA_DIR}" "${PROJECT_SOURCE_DIR}/Testing/Baseline/TestCurveSkeletonPluginImage.png"
     "${temporary_dir}")
 set_tests_properties(ParaView.TestCurveSkeletonPlugin ParaView.TestSLOSegmentationPlugin ParaView.TestGHBECVTPolycubePlugin
-  ParaView.TestCurveSkeletonPluginImage PROPERTIES
+  ParaView.TestPolycubeHexMesherPlugin ParaView.TestCurveSkeletonPluginImage PROPERTIES
   ENVIRONMENT "PYTHONPATH=${python_path}"
   # pvbatch prints Python exceptions but may still exit 0.
   FAIL_REGULAR_EXPRESSION "Traceback|AssertionError")
