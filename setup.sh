@@ -37,9 +37,9 @@ build() {
 
 run_main_job() {
   mkdir -p build/out
-  build/vtk/bin/polycubehex skeleton Data/parabola.vtp -o build/out/parabola
-  echo "Outputs: build/out/parabola_skeleton.vtp (skeleton graph, radii, frames),"
-  echo "         build/out/parabola_surface.vtp (surface with SkeletonPointId)."
+  build/vtk/bin/polycubehex Data/parabola.vtp -o build/out/parabola.vtu --report build/out/parabola.json
+  echo "Outputs: build/out/parabola.vtu (the hex mesh, cell data ScaledJacobian),"
+  echo "         build/out/parabola.json (the report: stages, seconds, quality)."
   echo "ParaView plugin: build/paraview/lib/paraview-5.11/plugins/PolycubeHex/PolycubeHex.so"
 }
 

@@ -1,44 +1,34 @@
-"""The polycubehex command: `polycubehex skeleton INPUT -o PREFIX`.
+"""The polycubehex command: a closed triangle surface to an all-hex mesh.
 
-Runs vtkCurveSkeleton on a closed surface and writes PREFIX_skeleton.vtp (the graph with Radius, Degree and
-the local frames) and PREFIX_surface.vtp (the surface with SkeletonPointId). Progress goes to stderr, a
-summary to stdout. Exit code 0 only on success; otherwise one line naming the stage and the reason.
+  polycubehex INPUT -o OUTPUT [--report REPORT.json] [--cell-size H | --cells N] [--no-pillowing]
+              [--segmentation auto|always|never]
+  polycubehex skeleton INPUT [-o PREFIX]
+
+The first form runs skeleton, polycube (with SLO pre-segmentation when the polycube without it is not
+valid) and hex mesher in one VTK pipeline and writes OUTPUT by extension: .vtu, .vtk (legacy) or .mesh
+(Medit). The second writes PREFIX_skeleton.vtp and PREFIX_surface.vtp. Progress bars per stage go to stderr,
+a summary to stdout. Exit code 0 only on success; otherwise one line naming the stage and the reason (and
+the report, when asked for, says so too).
 """
 import argparse
 import os
 import sys
 import time
 
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING
-from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkCommonCore import vtkCommand, vtkLogger, vtkOutputWindow, vtkStringOutputWindow
+
+import json
 
 from . import vtkCurveSkeleton  # noqa: F401  (the wrapped filter)
-from .io import SurfaceFileError, read_surface, write_polydata
-
-
-class _Messages:
-    """Collects a filter's errors and warnings instead of letting VTK print them."""
-
-    def __init__(self, algorithm):
-        self.errors, self.warnings = [], []
-        algorithm.AddObserver(vtkCommand.ErrorEvent, self._error)
-        algorithm.AddObserver(vtkCommand.WarningEvent, self._warning)
-
-    @calldata_type(VTK_STRING)
-    def _error(self, caller, event, message=None):
-        self.errors.append(str(message or ""))
-
-    @calldata_type(VTK_STRING)
-    def _warning(self, caller, event, message=None):
-        self.warnings.append(str(message or ""))
+from .io import MESH_EXTENSIONS, SurfaceFileError, read_surface, write_mesh, write_polydata
+from .pipeline import _Messages, mesh_surface
 
 
 def _progress_bar(stage):
     shown = []
 
     def show(caller, event):
-        fraction = round(caller.GetProgress(), 3)
+        fraction = round(caller.GetProgress(), 2)
         if shown and fraction <= shown[-1]:
             return  # VTK reports the end of an execution once more; equal steps are not redrawn
         shown.append(fraction)
@@ -66,7 +56,7 @@ def skeleton_command(args):
     for warning in messages.warnings:
         print(f"polycubehex: warning: {warning.strip()}", file=sys.stderr)
     if not ok or skeleton.GetOutput(0).GetNumberOfPoints() == 0:
-        reason = " ".join(" ".join(messages.errors).split()) or "no skeleton was produced"
+        reason = " ".join(messages.errors) or "no skeleton was produced"
         print(f"polycubehex: skeleton: {reason}", file=sys.stderr)
         return 1
     graph = skeleton.GetOutput(0)
@@ -94,14 +84,103 @@ def skeleton_command(args):
     return 0
 
 
+def _stage_progress():
+    bars = {}
+
+    def progress(stage, fraction):
+        if stage not in bars:
+            bars[stage] = _progress_bar(stage)
+
+        class Caller:
+            @staticmethod
+            def GetProgress():
+                return fraction
+        bars[stage](Caller, None)
+    return progress
+
+
+def _write_report(path, report):
+    if not path:
+        return
+    directory = os.path.dirname(path)
+    if directory:
+        os.makedirs(directory, exist_ok=True)
+    with open(path, "w", encoding="utf-8") as f:
+        json.dump(report, f, indent=2)
+        f.write("\n")
+
+
+def mesh_command(args):
+    report = {"input": {"file": args.input}, "status": "failed"}
+    extension = os.path.splitext(args.output)[1].lower()
+    if extension not in MESH_EXTENSIONS:
+        report["error"] = f"output: unknown mesh extension '{extension}' (known: {', '.join(MESH_EXTENSIONS)})"
+        print(f"polycubehex: {report['error']}", file=sys.stderr)
+        _write_report(args.report, report)
+        return 2
+    try:
+        surface = read_surface(args.input)
+    except SurfaceFileError as error:
+        report["error"] = f"input: {error}"
+        print(f"polycubehex: {report['error']}", file=sys.stderr)
+        _write_report(args.report, report)
+        return 2
+    grid, report = mesh_surface(surface, cell_size=args.cell_size, target_cells=args.cells,
+                                pillowing=not args.no_pillowing, segmentation=args.segmentation,
+                                progress=_stage_progress(), file_name=args.input)
+    for warning in report["warnings"]:
+        print(f"polycubehex: warning: {warning}", file=sys.stderr)
+    if grid is not None:
+        try:
+            write_mesh(grid, args.output)
+        except SurfaceFileError as error:
+            report.update(status="failed", error=f"output: {error}")
+    if report["status"] != "ok":
+        print(f"polycubehex: {report['error']}", file=sys.stderr)
+        _write_report(args.report, report)
+        return 1
+    _write_report(args.report, report)
+    stages, hexes = report["stages"], report["hex"]
+    polycube = stages["polycube"]
+    print(f"input        {args.input}: {report['input']['vertices']} vertices, {report['input']['triangles']} triangles")
+    if stages["segmentation"]["segments"]:
+        print(f"segmentation {stages['segmentation']['segments']} SLO segments, "
+              f"{'used' if stages['segmentation']['used'] else 'not used'}, {stages['segmentation']['seconds']:.2f} s")
+    print(f"skeleton     {stages['skeleton']['nodes']} nodes, {stages['skeleton']['seconds']:.2f} s")
+    print(f"polycube     {polycube['charts']} charts, {polycube['corners']} corners, valid, {polycube['seconds']:.2f} s")
+    print(f"hex mesh     {hexes['cells']} hexes, scaled Jacobian min {hexes['min_scaled_jacobian']:.3f} "
+          f"mean {hexes['mean_scaled_jacobian']:.3f}, {hexes['inverted']} inverted, Hausdorff "
+          f"{100 * hexes['hausdorff_relative']:.2f}% of the diagonal, {stages['hex']['seconds']:.2f} s")
+    print(f"wrote        {args.output}" + (f", {args.report}" if args.report else "") +
+          f" ({report['total_seconds']:.2f} s in all)")
+    return 0
+
+
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog="polycubehex", description=__doc__.split("\n\n")[0])
-    commands = parser.add_subparsers(dest="command", required=True)
-    skeleton = commands.add_parser("skeleton", help="curve skeleton with local frames of a closed surface")
-    skeleton.add_argument("input", help="closed triangle surface (.obj .off .stl .ply .vtp .vtk)")
-    skeleton.add_argument("-o", "--output", help="output prefix (default: the input's name)")
-    args = parser.parse_args(argv)
-    return skeleton_command(args)
+    argv = sys.argv[1:] if argv is None else list(argv)
+    # The filters' own errors are observed and reported as one line; what VTK's executives print besides (the
+    # failed request, dumped) stays out of the terminal.
+    vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
+    vtkOutputWindow.SetInstance(vtkStringOutputWindow())
+    summary = __doc__.split("\n\n")[0]
+    if argv and argv[0] == "skeleton":
+        parser = argparse.ArgumentParser(prog="polycubehex skeleton",
+                                         description="Curve skeleton with local frames of a closed surface.")
+        parser.add_argument("input", help="closed triangle surface (.obj .off .stl .ply .vtp .vtk)")
+        parser.add_argument("-o", "--output", help="output prefix (default: the input's name)")
+        return skeleton_command(parser.parse_args(argv[1:]))
+    parser = argparse.ArgumentParser(prog="polycubehex", description=summary,
+                                     epilog="polycubehex skeleton INPUT [-o PREFIX]: the curve skeleton only.")
+    parser.add_argument("input", help="closed triangle surface (.obj .off .stl .ply .vtp .vtk)")
+    parser.add_argument("-o", "--output", required=True, help="hex mesh to write (.vtu, .vtk or .mesh)")
+    parser.add_argument("--report", help="JSON report to write")
+    parser.add_argument("--cell-size", type=float, default=0.03,
+                        help="grid cell edge relative to the polycube's bounding-box diagonal (default 0.03)")
+    parser.add_argument("--cells", type=int, default=0, help="about this many grid cells instead of --cell-size")
+    parser.add_argument("--no-pillowing", action="store_true", help="no pillow layer along the boundary")
+    parser.add_argument("--segmentation", choices=("auto", "always", "never"), default="auto",
+                        help="SLO pre-segmentation: only when it helps (default), always, never")
+    return mesh_command(parser.parse_args(argv))
 
 
 if __name__ == "__main__":

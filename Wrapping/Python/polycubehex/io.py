@@ -1,13 +1,13 @@
-"""Reading and writing surfaces by file extension, for the polycubehex command and scripts."""
+"""Reading surfaces and writing surfaces and hex meshes by file extension, for the polycubehex command and scripts."""
 import os
 
-from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
 from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
-from vtkmodules.vtkIOLegacy import vtkDataSetReader, vtkPolyDataWriter
+from vtkmodules.vtkIOLegacy import vtkDataSetReader, vtkPolyDataWriter, vtkUnstructuredGridWriter
 from vtkmodules.vtkIOPLY import vtkPLYReader
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter, vtkXMLUnstructuredGridWriter
 
 SURFACE_EXTENSIONS = (".obj", ".off", ".stl", ".ply", ".vtp", ".vtk")
 
@@ -84,5 +84,52 @@ def write_polydata(polydata, path):
         raise SurfaceFileError(f"{path}: unknown output extension '{extension}' (known: .vtp, .vtk)")
     writer.SetFileName(path)
     writer.SetInputData(polydata)
+    if not writer.Write():
+        raise SurfaceFileError(f"{path}: could not be written")
+
+
+MESH_EXTENSIONS = (".vtu", ".vtk", ".mesh")
+
+
+def _write_medit(grid, path):
+    """Medit ASCII .mesh (MeshVersionFormatted 2): vertices, then hexahedra with 1-based indices in VTK's order
+    (bottom face counter-clockwise seen from the top, then the top face), reference 0."""
+    points = grid.GetPoints()
+    with open(path, "w", encoding="ascii") as f:
+        f.write("MeshVersionFormatted 2\nDimension 3\n\nVertices\n")
+        f.write(f"{grid.GetNumberOfPoints()}\n")
+        for i in range(grid.GetNumberOfPoints()):
+            x, y, z = points.GetPoint(i)
+            f.write(f"{x:.17g} {y:.17g} {z:.17g} 0\n")
+        f.write(f"\nHexahedra\n{grid.GetNumberOfCells()}\n")
+        cell = vtkIdList()
+        for c in range(grid.GetNumberOfCells()):
+            grid.GetCellPoints(c, cell)
+            f.write(" ".join(str(cell.GetId(k) + 1) for k in range(cell.GetNumberOfIds())) + " 0\n")
+        f.write("\nEnd\n")
+
+
+def write_mesh(grid, path):
+    """Writes a vtkUnstructuredGrid by extension: .vtu (XML, binary), .vtk (legacy, binary), .mesh (Medit)."""
+    extension = os.path.splitext(path)[1].lower()
+    directory = os.path.dirname(path)
+    if directory:
+        os.makedirs(directory, exist_ok=True)
+    if extension == ".mesh":
+        try:
+            _write_medit(grid, path)
+        except OSError as error:
+            raise SurfaceFileError(f"{path}: could not be written ({error})") from None
+        return
+    if extension == ".vtu":
+        writer = vtkXMLUnstructuredGridWriter()
+        writer.SetDataModeToBinary()
+    elif extension == ".vtk":
+        writer = vtkUnstructuredGridWriter()
+        writer.SetFileTypeToBinary()
+    else:
+        raise SurfaceFileError(f"{path}: unknown mesh extension '{extension}' (known: {', '.join(MESH_EXTENSIONS)})")
+    writer.SetFileName(path)
+    writer.SetInputData(grid)
     if not writer.Write():
         raise SurfaceFileError(f"{path}: could not be written")

@@ -1,0 +1,161 @@
+"""vtkPolycubeHexMesher and the whole pipeline from Python: polycubehex.mesh_surface on a Data model (a hex grid
+and a report that matches the grid's own field data), and the polycubehex command: every output format
+written and readable, the JSON report, and bad input (open surface, missing file, unknown extensions) failing
+with a clear one-line message and a non-zero exit code. Run with /usr/bin/python3 and PYTHONPATH set to the
+build tree's dist-packages (ctest does both)."""
+import json
+import os
+import subprocess
+import tempfile
+import unittest
+
+from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON
+from vtkmodules.vtkFiltersCore import vtkTriangleFilter
+from vtkmodules.vtkFiltersSources import vtkPlaneSource
+from vtkmodules.vtkIOLegacy import vtkUnstructuredGridReader
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+
+import polycubehex
+from polycubehex.io import read_surface, write_polydata
+
+DATA = os.environ.get("POLYCUBEHEX_DATA_DIR", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
+COMMAND = os.environ.get("POLYCUBEHEX_COMMAND", "polycubehex")
+
+
+def open_square():
+    """Two triangles: an open surface."""
+    source = vtkPlaneSource()
+    triangles = vtkTriangleFilter()
+    triangles.SetInputConnection(source.GetOutputPort())
+    triangles.Update()
+    return triangles.GetOutput()
+
+
+def field(data, name):
+    return data.GetFieldData().GetArray(name).GetValue(0)
+
+
+class MeshSurface(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.stages = []
+        cls.grid, cls.report = polycubehex.mesh_surface(
+            read_surface(os.path.join(DATA, "parabola.vtp")), cell_size=0.02,
+            progress=lambda stage, fraction: cls.stages.append(stage))
+
+    def test_an_all_hex_mesh_without_inverted_cells(self):
+        self.assertEqual(self.report["status"], "ok", self.report["error"])
+        self.assertGreater(self.grid.GetNumberOfCells(), 0)
+        self.assertTrue(all(self.grid.GetCellType(c) == VTK_HEXAHEDRON for c in range(self.grid.GetNumberOfCells())))
+        self.assertEqual(self.report["hex"]["inverted"], 0)
+        self.assertGreaterEqual(self.report["hex"]["min_scaled_jacobian"], 0.5)
+        self.assertLessEqual(self.report["hex"]["hausdorff_relative"], 0.01)
+
+    def test_the_report_is_the_mesh_field_data(self):
+        hexes = self.report["hex"]
+        self.assertEqual(hexes["cells"], self.grid.GetNumberOfCells())
+        self.assertEqual(hexes["min_scaled_jacobian"], field(self.grid, "MinScaledJacobian"))
+        self.assertEqual(hexes["mean_scaled_jacobian"], field(self.grid, "MeanScaledJacobian"))
+        self.assertEqual(hexes["inverted"], field(self.grid, "NumberOfInvertedCells"))
+        self.assertEqual(hexes["hausdorff_relative"], field(self.grid, "RelativeHausdorffDistance"))
+        stages = self.report["stages"]
+        self.assertEqual((stages["polycube"]["charts"], stages["polycube"]["corners"]), (6, 8))  # one bent box
+        self.assertTrue(stages["polycube"]["valid"])
+        self.assertGreater(stages["skeleton"]["nodes"], 0)
+        self.assertEqual(stages["segmentation"]["segments"], 0)  # valid without it: not run ("auto")
+        self.assertLessEqual(sum(s["seconds"] for s in stages.values()), self.report["total_seconds"])
+
+    def test_progress_per_stage(self):
+        self.assertEqual([s for i, s in enumerate(self.stages) if i == 0 or self.stages[i - 1] != s],
+                         ["skeleton", "polycube", "hex"])
+
+    def test_segmentation_always(self):
+        grid, report = polycubehex.mesh_surface(read_surface(os.path.join(DATA, "box.vtp")), segmentation="always",
+                                                number_of_segments=2)
+        self.assertEqual(report["stages"]["segmentation"]["segments"], 2)
+        self.assertTrue(report["stages"]["segmentation"]["used"])
+        self.assertEqual(report["status"], "ok", report["error"])
+
+    def test_an_open_surface_fails_at_the_skeleton(self):
+        grid, report = polycubehex.mesh_surface(open_square())
+        self.assertIsNone(grid)
+        self.assertEqual(report["status"], "failed")
+        self.assertTrue(report["error"].startswith("skeleton: "), report["error"])
+        self.assertIn("the surface is open", report["error"])
+
+
+class Command(unittest.TestCase):
+    def run_command(self, *arguments):
+        return subprocess.run([COMMAND, *arguments], capture_output=True, text=True, timeout=600)
+
+    def test_every_output_format(self):
+        with tempfile.TemporaryDirectory() as directory:
+            for extension in (".vtu", ".vtk", ".mesh"):
+                output = os.path.join(directory, "l_block" + extension)
+                report_path = os.path.join(directory, "l_block" + extension + ".json")
+                result = self.run_command(os.path.join(DATA, "l_block.vtp"), "-o", output, "--report", report_path)
+                self.assertEqual(result.returncode, 0, result.stderr)
+                self.assertIn("hex mesh", result.stdout)
+                with open(report_path, encoding="utf-8") as f:
+                    report = json.load(f)
+                self.assertEqual(report["status"], "ok")
+                for key in ("input", "stages", "hex", "total_seconds", "status", "error"):
+                    self.assertIn(key, report)
+                for key in ("file", "vertices", "triangles", "bbox_diagonal"):
+                    self.assertIn(key, report["input"])
+                for stage, keys in (("segmentation", ("seconds", "segments")), ("skeleton", ("seconds", "nodes")),
+                                    ("polycube", ("seconds", "charts", "corners", "valid")), ("hex", ("seconds",))):
+                    for key in keys:
+                        self.assertIn(key, report["stages"][stage])
+                cells, points = self.read_back(output)
+                self.assertEqual(cells, report["hex"]["cells"])
+                self.assertGreater(points, cells)  # a hex mesh has about as many points as cells, more with the boundary
+
+    def read_back(self, path):
+        if path.endswith(".mesh"):
+            with open(path, encoding="ascii") as f:
+                words = f.read().split()
+            vertices = int(words[words.index("Vertices") + 1])
+            start = words.index("Hexahedra")
+            count = int(words[start + 1])
+            indices = [int(w) for w in words[start + 2:start + 2 + 9 * count]]
+            hexes = [indices[9 * i:9 * i + 8] for i in range(count)]
+            self.assertTrue(all(1 <= v <= vertices for h in hexes for v in h))  # 1-based
+            self.assertEqual(words[-1], "End")
+            return count, vertices
+        reader = vtkXMLUnstructuredGridReader() if path.endswith(".vtu") else vtkUnstructuredGridReader()
+        reader.SetFileName(path)
+        reader.Update()
+        grid = reader.GetOutput()
+        self.assertIsNotNone(grid.GetCellData().GetArray("ScaledJacobian"))
+        self.assertEqual(grid.GetFieldData().GetArray("NumberOfInvertedCells").GetValue(0), 0)
+        return grid.GetNumberOfCells(), grid.GetNumberOfPoints()
+
+    def test_bad_input(self):
+        with tempfile.TemporaryDirectory() as directory:
+            open_surface = os.path.join(directory, "open.vtp")
+            write_polydata(open_square(), open_surface)
+            report_path = os.path.join(directory, "open.json")
+            output = os.path.join(directory, "out.vtu")
+            cases = (((open_surface, "-o", output, "--report", report_path), "skeleton: ", "the surface is open"),
+                     ((os.path.join(directory, "missing.obj"), "-o", output), "input: ", "no such file"),
+                     ((os.path.join(DATA, "box.vtp"), "-o", os.path.join(directory, "out.xyz")), "output: ",
+                      "unknown mesh extension"),
+                     ((os.path.join(directory, "box.xyz"), "-o", output), "input: ", "unknown surface extension"))
+            for arguments, stage, reason in cases:
+                result = self.run_command(*arguments)
+                self.assertNotEqual(result.returncode, 0, arguments)
+                lines = [line for line in result.stderr.splitlines() if line.startswith("polycubehex:")]
+                self.assertEqual(len(lines), 1, result.stderr)
+                self.assertTrue(lines[0].startswith("polycubehex: " + stage), lines[0])
+                self.assertIn(reason, lines[0])
+                self.assertNotIn("Traceback", result.stderr)
+                self.assertFalse(os.path.exists(output))
+            with open(report_path, encoding="utf-8") as f:
+                report = json.load(f)
+            self.assertEqual(report["status"], "failed")
+            self.assertTrue(report["error"].startswith("skeleton: "))
+
+
+if __name__ == "__main__":
+    unittest.main()
