@@ -8,7 +8,7 @@ function(polycubehex_filter_test name)
   cmake_parse_arguments(arg "" "" "ARGS" ${ARGN})
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE PolycubeHex::Filters
-    VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
+    VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersExtraction VTK::FiltersGeneral VTK::FiltersSources
     VTK::FiltersVerdict VTK::IOXML VTK::IOGeometry VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
     VTK::TestingRendering)
   vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
@@ -38,6 +38,9 @@ polycubehex_filter_test(TestSLOSegmentationImage
 set_tests_properties(Filters.TestSLOSegmentationImage PROPERTIES LABELS rendering)
 polycubehex_filter_test(TestGHBECVTPolycube ARGS "${data_dir}")
 polycubehex_filter_test(TestPolycubeHexMesher ARGS "${data_dir}")
+polycubehex_filter_test(TestPolycubeHexMesherImage
+  ARGS "${data_dir}" -V "${baseline_dir}/TestPolycubeHexMesherImage.png" -T "${temporary_dir}")
+set_tests_properties(Filters.TestPolycubeHexMesherImage PROPERTIES LABELS rendering)
 polycubehex_filter_test(TestGHBECVTPolycubeImage
   ARGS "${data_dir}" -V "${baseline_dir}/TestGHBECVTPolycubeImage.png" -T "${temporary_dir}")
 set_tests_properties(Filters.TestGHBECVTPolycubeImage PROPERTIES LABELS rendering)
