@@ -51,11 +51,18 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
     }
   }
   auto softAround = [&](int v) {
-    const double worst = worstAround(v);
-    double sum = 0.0;
-    for (const int* h = hexes.RowBegin(v); h != hexes.RowEnd(v); ++h)
+    double values[64];
+    int n = 0;
+    double worst = std::numeric_limits<double>::infinity();
+    for (const int* h = hexes.RowBegin(v); h != hexes.RowEnd(v) && n < 64; ++h)
     {
-      sum += std::exp(-SoftMinimumSharpness * (HexScaledJacobian(mesh, *h) - worst));
+      values[n] = HexScaledJacobian(mesh, *h);
+      worst = std::min(worst, values[n++]);
+    }
+    double sum = 0.0;
+    for (int k = 0; k < n; ++k)
+    {
+      sum += std::exp(-SoftMinimumSharpness * (values[k] - worst));
     }
     return worst - std::log(sum) / SoftMinimumSharpness;
   };

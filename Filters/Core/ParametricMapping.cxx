@@ -1,7 +1,7 @@
 #include "ParametricMapping.h"
 
 #include <Eigen/Dense>
-#include <Eigen/SparseCholesky>
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 
 #include <algorithm>
@@ -175,14 +175,23 @@ ParametricMap MapToShape(const TriangleMesh& input, const std::vector<Vec3>& lat
     }
     Eigen::SparseMatrix<double> system(count, count);
     system.setFromTriplets(triplets.begin(), triplets.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
+    // Conjugate gradients: a direct factorization of a 3D grid Laplacian fills in (minutes and gigabytes at
+    // half a million hexes); CG needs about as many iterations as the grid is wide, each linear in its size.
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
+    solver.setTolerance(1e-10);
+    solver.setMaxIterations(std::max(1000, 10 * static_cast<int>(std::cbrt(static_cast<double>(count))) * 10));
+    solver.compute(system);
+    Eigen::MatrixXd x(count, 3);
+    for (int c = 0; c < 3 && solver.info() == Eigen::Success; ++c)
+    {
+      x.col(c) = solver.solve(rhs.col(c));
+    }
     if (solver.info() != Eigen::Success)
     {
-      error = "the harmonic map of the grid interior could not be solved";
+      error = "the harmonic map of the grid interior did not converge";
       map.Points.clear();
       return map;
     }
-    const Eigen::MatrixXd x = solver.solve(rhs);
     for (int v = 0; v < np; ++v)
     {
       if (unknown[v] >= 0)

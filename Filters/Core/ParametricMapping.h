@@ -5,7 +5,7 @@
  * Boundary grid vertices lie on the quantized polycube surface; each is located in a polycube triangle of the
  * face it lies on (barycentric coordinates, in that face's plane) and placed at the same barycentric point of
  * the input triangle. Interior vertices follow a discrete harmonic map of the grid graph with the boundary
- * fixed (each interior vertex the mean of its edge neighbours; one sparse LDLᵀ solve): the grid is uniform, so
+ * fixed (each interior vertex the mean of its edge neighbours; conjugate gradients): the grid is uniform, so
  * this is the harmonic map of the parametric cube complex. It can fold on curved parts; the smoothing untangles.
  *
  * Preconditions: `lattice` is the quantized polycube surface of `input` (same triangles), `grid` fills it.

@@ -6,3 +6,5 @@ target_link_libraries(BenchmarkSLOSegmentation PRIVATE PolycubeHex::Filters Poly
   VTK::IOXML VTK::IOGeometry VTK::FiltersCore VTK::FiltersModeling)
 add_executable(BenchmarkPolycube BenchmarkPolycube.cxx)
 target_link_libraries(BenchmarkPolycube PRIVATE PolycubeHex::Filters VTK::IOXML VTK::IOGeometry)
+add_executable(BenchmarkHexMesher BenchmarkHexMesher.cxx)
+target_link_libraries(BenchmarkHexMesher PRIVATE PolycubeHex::Filters VTK::IOXML VTK::IOGeometry)

@@ -1,0 +1,67 @@
+// The whole pipeline on the real surfaces of ../shared/data, fully automatic (vtkGHBECVTPolycube with its
+// defaults, then vtkPolycubeHexMesher with its defaults): for each model hexes, min/mean scaled Jacobian,
+// inverted hexes, Hausdorff distance and seconds. Zero inverted hexes on every model with a valid polycube,
+// and a minimum scaled Jacobian at least the authors' hand-assisted meshes' (fertility 0.202, rockerarm 0.101,
+// hepta 0.242). A model without a valid polycube is reported, not meshed. Skipped when the folder is absent.
+#include "FilterTesting.h"
+#include "vtkGHBECVTPolycube.h"
+#include "vtkPolycubeHexMesher.h"
+
+#include <vtkFieldData.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+
+int main(int argc, char* argv[])
+{
+  const std::string shared = argc > 1 ? argv[1] : "";
+  if (shared.empty() || !std::ifstream(shared + "/README.md"))
+  {
+    std::cout << "SKIP: the shared test surfaces (" << shared << ") are not present\n";
+    return 125;
+  }
+  const struct
+  {
+    const char* File;
+    double ReferenceMinimum; // the authors' published meshes; 0 when none
+  } models[] = { { "bunny_igl.obj", 0.0 }, { "bust_hexgen.obj", 0.0 }, { "eight.obj", 0.0 },
+    { "fertility_hexgen.obj", 0.202 }, { "hepta_hexgen.obj", 0.242 }, { "rockerarm_hexgen.obj", 0.101 } };
+  int meshed = 0;
+  for (const auto& model : models)
+  {
+    const std::string path = shared + "/" + model.File;
+    if (!std::ifstream(path))
+    {
+      std::cout << "SKIP " << model.File << ": not present\n";
+      continue;
+    }
+    vtkNew<vtkGHBECVTPolycube> polycube;
+    polycube->SetInputData(filtertesting::ReadSurface(path));
+    const auto start = std::chrono::steady_clock::now();
+    polycube->Update();
+    if (polycube->GetOutput(0)->GetFieldData()->GetArray("PolycubeValid")->GetTuple1(0) != 1.0)
+    {
+      std::cout << model.File << ": no valid polycube, not meshed\n";
+      continue;
+    }
+    vtkNew<vtkPolycubeHexMesher> mesher;
+    mesher->SetInputConnection(polycube->GetOutputPort(0));
+    mesher->Update();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    vtkUnstructuredGrid* mesh = mesher->GetOutput(0);
+    auto field = [mesh](const char* name) { return mesh->GetFieldData()->GetArray(name)->GetTuple1(0); };
+    std::printf("%s: %lld hexes, scaled Jacobian min %.3f mean %.3f, %d inverted, Hausdorff %.4f of the diagonal, "
+                "%.2f s (polycube and hex mesh)\n",
+      model.File, static_cast<long long>(mesh->GetNumberOfCells()), field("MinScaledJacobian"),
+      field("MeanScaledJacobian"), static_cast<int>(field("NumberOfInvertedCells")), field("RelativeHausdorffDistance"),
+      seconds);
+    CHECK(mesh->GetNumberOfCells() > 0);
+    CHECK_EQUAL(field("NumberOfInvertedCells"), 0.0);
+    CHECK(field("MinScaledJacobian") >= model.ReferenceMinimum);
+    ++meshed;
+  }
+  std::cout << meshed << " of 6 models meshed\n";
+  return testharness::Finish("TestPolycubeHexMesherSharedData");
+}
