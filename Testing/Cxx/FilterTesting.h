@@ -16,6 +16,8 @@
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <fstream>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -101,6 +103,21 @@ inline bool FailsWith(vtkAlgorithm* filter, const std::string& text)
     }
   }
   return failed && empty && mentioned;
+}
+
+/**
+ * The folder of the shared real surfaces (../shared/data) given on the command line, or an empty string after
+ * printing why the test skips (it then returns 125, which ctest reports as skipped).
+ */
+inline std::string SharedDataOrSkip(int argc, char* argv[])
+{
+  const std::string shared = argc > 1 ? argv[1] : "";
+  if (shared.empty() || !std::ifstream(shared + "/README.md"))
+  {
+    std::cout << "SKIP: the shared test surfaces (" << shared << ") are not present\n";
+    return "";
+  }
+  return shared;
 }
 
 /// Collects progress values.

@@ -1,15 +1,14 @@
 // Image regression, VTK style: the y_tubes surface (translucent) with its skeleton as tubes, compared with
 // Testing/Baseline/TestCurveSkeletonImage.png by vtkRegressionTestImage (-V baseline -T temporary dir).
 #include "FilterTesting.h"
+#include "ImageTesting.h"
 #include "vtkCurveSkeleton.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
-#include <vtkRegressionTestImage.h>
 #include <vtkRenderWindow.h>
-#include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkTubeFilter.h>
 
@@ -48,18 +47,9 @@ int main(int argc, char* argv[])
   window->SetMultiSamples(0);
   window->SetAlphaBitPlanes(1);
   window->AddRenderer(renderer);
-  vtkNew<vtkRenderWindowInteractor> interactor;
-  interactor->SetRenderWindow(window);
   renderer->GetActiveCamera()->SetPosition(0.0, 0.2, 6.0);
   renderer->GetActiveCamera()->SetFocalPoint(0.0, 0.2, 0.0);
   renderer->GetActiveCamera()->SetViewUp(0.0, 1.0, 0.0);
   renderer->ResetCamera();
-  window->Render();
-
-  const int result = vtkRegressionTestImage(window);
-  if (result == vtkRegressionTester::DO_INTERACTOR)
-  {
-    interactor->Start();
-  }
-  return result == vtkRegressionTester::FAILED ? 1 : 0;
+  return filtertesting::CompareWithBaseline(argc, argv, window);
 }

@@ -10,10 +10,9 @@
 
 int main(int argc, char* argv[])
 {
-  const std::string shared = argc > 1 ? argv[1] : "";
-  if (shared.empty() || !std::ifstream(shared + "/README.md"))
+  const std::string shared = filtertesting::SharedDataOrSkip(argc, argv);
+  if (shared.empty())
   {
-    std::cout << "SKIP: the shared test surfaces (" << shared << ") are not present\n";
     return 125;
   }
   const struct

@@ -1,15 +1,14 @@
 // Image regression, VTK style: the labeled parabola (left) beside its polycube, a single box (right), both
 // coloured by PolycubeLabel with a 6-colour table; compared with Testing/Baseline/TestGHBECVTPolycubeImage.png.
 #include "FilterTesting.h"
+#include "ImageTesting.h"
 #include "vtkGHBECVTPolycube.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkLookupTable.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkRegressionTestImage.h>
 #include <vtkRenderWindow.h>
-#include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
 int main(int argc, char* argv[])
@@ -56,13 +55,5 @@ int main(int argc, char* argv[])
     renderer->ResetCamera();
     window->AddRenderer(renderer);
   }
-  vtkNew<vtkRenderWindowInteractor> interactor;
-  interactor->SetRenderWindow(window);
-  window->Render();
-  const int result = vtkRegressionTestImage(window);
-  if (result == vtkRegressionTester::DO_INTERACTOR)
-  {
-    interactor->Start();
-  }
-  return result == vtkRegressionTester::FAILED ? 1 : 0;
+  return filtertesting::CompareWithBaseline(argc, argv, window);
 }

@@ -2,6 +2,7 @@
 // clip), so that the interior grid and the pillow layer show in the section; coloured by ScaledJacobian
 // (blue 0.5 … red 1); compared with Testing/Baseline/TestPolycubeHexMesherImage.png.
 #include "FilterTesting.h"
+#include "ImageTesting.h"
 #include "vtkGHBECVTPolycube.h"
 #include "vtkPolycubeHexMesher.h"
 
@@ -12,9 +13,7 @@
 #include <vtkLookupTable.h>
 #include <vtkPlane.h>
 #include <vtkProperty.h>
-#include <vtkRegressionTestImage.h>
 #include <vtkRenderWindow.h>
-#include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
 int main(int argc, char* argv[])
@@ -63,13 +62,5 @@ int main(int argc, char* argv[])
   window->SetSize(500, 350);
   window->SetMultiSamples(0);
   window->AddRenderer(renderer);
-  vtkNew<vtkRenderWindowInteractor> interactor;
-  interactor->SetRenderWindow(window);
-  window->Render();
-  const int result = vtkRegressionTestImage(window);
-  if (result == vtkRegressionTester::DO_INTERACTOR)
-  {
-    interactor->Start();
-  }
-  return result == vtkRegressionTester::FAILED ? 1 : 0;
+  return filtertesting::CompareWithBaseline(argc, argv, window);
 }

@@ -1,15 +1,14 @@
 // Image regression, VTK style: the t_junction surface coloured by SegmentId (3 parts), compared with
 // Testing/Baseline/TestSLOSegmentationImage.png.
 #include "FilterTesting.h"
+#include "ImageTesting.h"
 #include "vtkSLOSegmentation.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkLookupTable.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkRegressionTestImage.h>
 #include <vtkRenderWindow.h>
-#include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
 int main(int argc, char* argv[])
@@ -42,18 +41,9 @@ int main(int argc, char* argv[])
   window->SetSize(400, 400);
   window->SetMultiSamples(0);
   window->AddRenderer(renderer);
-  vtkNew<vtkRenderWindowInteractor> interactor;
-  interactor->SetRenderWindow(window);
   renderer->GetActiveCamera()->SetPosition(0.8, 0.5, 6.0);
   renderer->GetActiveCamera()->SetFocalPoint(0.0, -0.4, 0.0);
   renderer->GetActiveCamera()->SetViewUp(0.0, 1.0, 0.0);
   renderer->ResetCamera();
-  window->Render();
-
-  const int result = vtkRegressionTestImage(window);
-  if (result == vtkRegressionTester::DO_INTERACTOR)
-  {
-    interactor->Start();
-  }
-  return result == vtkRegressionTester::FAILED ? 1 : 0;
+  return filtertesting::CompareWithBaseline(argc, argv, window);
 }
