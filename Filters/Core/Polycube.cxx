@@ -3,6 +3,7 @@
 #include "Curvature.h"
 #include "PolycubeDeformation.h"
 #include "PolycubeLabeling.h"
+#include "PolycubeUntangling.h"
 #include "SegmentConnectivity.h"
 
 #include <algorithm>
@@ -14,6 +15,13 @@ namespace polycubehex
 
 namespace
 {
+// Above this fraction of folded triangles the labeling is wrong at large, and the patch untangling would
+// only spend time.
+constexpr double MaxPatchFlippedFraction = 0.02;
+constexpr int LengthRounds = 3;
+constexpr int MaxRelabelFlipped = 20;
+constexpr int MaxRelabelTrials = 12;
+
 // Rows of `rings` restricted to one pre-segment and renumbered within it.
 CompressedRows RestrictRings(const CompressedRows& rings, const std::vector<int>& members, const std::vector<int>& local)
 {
@@ -153,6 +161,115 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
     result.Labels = labels;
     check = candidateCheck;
     surface = std::move(candidate);
+  }
+  // The patch untangling (PolycubeUntangling.h) unfolds what single vertex moves cannot, at a higher cost: it
+  // runs once, on the final labeling, when few triangles are left folded.
+  if (surface.FlippedTriangles > 0 && surface.FlippedTriangles <= MaxPatchFlippedFraction * nt && check.Valid())
+  {
+    auto untangle = [&](PolycubeSurface& s) {
+      const double diagonal = BoundingBoxDiagonal(s.Coordinates);
+      s.FlippedTriangles = UntanglePatches(mesh, topology, result.Labels, 1e-12 * diagonal * diagonal, s.Coordinates);
+    };
+    untangle(surface);
+    // What is left sits on polycube edges that the fit shrank to almost nothing: those shorter than a quarter
+    // of their label-space length get a stiff equation for half of it, and the fit and untangling run again.
+    const std::vector<PolycubeEdgeCurve> curves = PolycubeEdgeCurves(mesh, topology, result.Labels, check.Charts, labelSpace);
+    std::vector<EdgeLengthTarget> targets;
+    for (int round = 0; round < LengthRounds && surface.FlippedTriangles > 0; ++round)
+    {
+      const size_t before = targets.size();
+      for (const PolycubeEdgeCurve& curve : curves)
+      {
+        const int a = curve.Vertices.front(), b = curve.Vertices.back();
+        const double length = surface.Coordinates[b][curve.Axis] - surface.Coordinates[a][curve.Axis];
+        if (length * curve.Length < 0.25 * curve.Length * curve.Length)
+        {
+          targets.push_back({ a, b, curve.Axis, 0.5 * curve.Length });
+        }
+      }
+      if (targets.size() == before)
+      {
+        break;
+      }
+      PolycubeSurface candidate = DeformToPolycube(mesh, topology, result.Labels, labelSpace, targets);
+      if (candidate.FlippedTriangles > 0 && candidate.FlippedTriangles <= MaxPatchFlippedFraction * nt)
+      {
+        untangle(candidate);
+      }
+      if (candidate.FlippedTriangles >= surface.FlippedTriangles)
+      {
+        break;
+      }
+      surface = std::move(candidate);
+    }
+    // The last few folds: the folded triangles and the triangles around them take, as a whole, one label of
+    // their neighbourhood (best normal fit first); kept when the labeling stays valid and folds less.
+    const CompressedRows& vertexTriangles = topology.GetVertexTriangles();
+    for (int trial = 0; trial < MaxRelabelTrials && surface.FlippedTriangles > 0 &&
+         surface.FlippedTriangles <= MaxRelabelFlipped;)
+    {
+      std::vector<int> region;
+      for (int t = 0; t < nt; ++t)
+      {
+        if (SignedPolycubeArea(mesh, result.Labels, surface.Coordinates, t) <= 0.0)
+        {
+          for (int v : mesh.Triangles[t])
+          {
+            region.insert(region.end(), vertexTriangles.RowBegin(v), vertexTriangles.RowEnd(v));
+          }
+        }
+      }
+      std::sort(region.begin(), region.end());
+      region.erase(std::unique(region.begin(), region.end()), region.end());
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      std::vector<int> around;
+      for (int t : region)
+      {
+        mean += normals.row(t).transpose();
+        around.push_back(result.Labels[t]);
+      }
+      std::sort(around.begin(), around.end());
+      around.erase(std::unique(around.begin(), around.end()), around.end());
+      std::sort(around.begin(), around.end(),
+        [&](int a, int b) { return mean.dot(LabelDirection(a)) > mean.dot(LabelDirection(b)); });
+      bool improved = false;
+      for (int label : around)
+      {
+        if (trial++ >= MaxRelabelTrials)
+        {
+          break;
+        }
+        std::vector<int> labels = result.Labels;
+        for (int t : region)
+        {
+          labels[t] = label;
+        }
+        RepairLabeling(topology, triangles, parameters.MinimumChartArea, 50, labels);
+        const LabelingCheck candidateCheck = CheckLabeling(mesh, topology, triangles, labels);
+        if (!candidateCheck.Valid())
+        {
+          continue;
+        }
+        PolycubeSurface candidate = DeformToPolycube(mesh, topology, labels, labelSpace);
+        if (candidate.FlippedTriangles > 0 && candidate.FlippedTriangles <= MaxPatchFlippedFraction * nt)
+        {
+          const double diagonal = BoundingBoxDiagonal(candidate.Coordinates);
+          candidate.FlippedTriangles = UntanglePatches(mesh, topology, labels, 1e-12 * diagonal * diagonal, candidate.Coordinates);
+        }
+        if (candidate.FlippedTriangles < surface.FlippedTriangles)
+        {
+          result.Labels = labels;
+          check = candidateCheck;
+          surface = std::move(candidate);
+          improved = true;
+          break;
+        }
+      }
+      if (!improved)
+      {
+        break;
+      }
+    }
   }
   result.DeformationSeconds = since(start);
   result.Charts = check.Charts;

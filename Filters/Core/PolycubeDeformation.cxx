@@ -9,6 +9,7 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
+#include <array>
 #include <numeric>
 
 namespace polycubehex
@@ -18,10 +19,113 @@ namespace
 {
 constexpr int RelaxationSweeps = 30;
 constexpr int UntanglingSweeps = 50;
+// Weight of an edge-length target against one edge equation of the same length (both are relative).
+constexpr double StiffFactor = 1000.0;
+}
+
+std::vector<PolycubeEdgeCurve> PolycubeEdgeCurves(const TriangleMesh& mesh, const MeshTopology& topology,
+  const std::vector<int>& labels, const std::vector<int>& charts, const std::vector<Eigen::Matrix3d>& labelSpace)
+{
+  const int np = mesh.NumberOfPoints();
+  const std::vector<std::array<int, 2>>& edgeVertices = topology.GetEdgeVertices();
+  const CompressedRows& edgeTriangles = topology.GetEdgeTriangles();
+  const CompressedRows& vertexTriangles = topology.GetVertexTriangles();
+  std::vector<char> corner(np, 0);
+  for (int v = 0; v < np; ++v)
+  {
+    std::vector<int> around;
+    for (const int* t = vertexTriangles.RowBegin(v); t != vertexTriangles.RowEnd(v); ++t)
+    {
+      around.push_back(charts[*t]);
+    }
+    std::sort(around.begin(), around.end());
+    corner[v] = std::unique(around.begin(), around.end()) - around.begin() >= 3 ? 1 : 0;
+  }
+  // Chart-boundary edges between charts of different axes, by vertex.
+  std::vector<std::pair<int, int>> incidence;
+  std::vector<std::pair<int, int>> pair(topology.NumberOfEdges(), { -1, -1 });
+  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  {
+    if (edgeTriangles.RowSize(e) != 2)
+    {
+      continue;
+    }
+    const int t1 = edgeTriangles.RowBegin(e)[0], t2 = edgeTriangles.RowBegin(e)[1];
+    if (charts[t1] == charts[t2] || labels[t1] / 2 == labels[t2] / 2)
+    {
+      continue;
+    }
+    pair[e] = { std::min(charts[t1], charts[t2]), std::max(charts[t1], charts[t2]) };
+    incidence.emplace_back(edgeVertices[e][0], e);
+    incidence.emplace_back(edgeVertices[e][1], e);
+  }
+  const CompressedRows boundaryEdges = CompressedRowsFromPairs(np, incidence, true);
+  std::vector<char> visited(topology.NumberOfEdges(), 0);
+  std::vector<PolycubeEdgeCurve> curves;
+  for (int v = 0; v < np; ++v)
+  {
+    if (!corner[v])
+    {
+      continue;
+    }
+    for (const int* first = boundaryEdges.RowBegin(v); first != boundaryEdges.RowEnd(v); ++first)
+    {
+      if (visited[*first])
+      {
+        continue;
+      }
+      const int t1 = edgeTriangles.RowBegin(*first)[0], t2 = edgeTriangles.RowBegin(*first)[1];
+      PolycubeEdgeCurve curve;
+      curve.Vertices.push_back(v);
+      curve.ArcLength.push_back(0.0);
+      curve.Axis = 3 - labels[t1] / 2 - labels[t2] / 2;
+      int previous = v, e = *first;
+      for (;;)
+      {
+        visited[e] = 1;
+        const int t = edgeTriangles.RowBegin(e)[0];
+        const int next = edgeVertices[e][0] == previous ? edgeVertices[e][1] : edgeVertices[e][0];
+        Eigen::Vector3d step(mesh.Points[next][0] - mesh.Points[previous][0],
+          mesh.Points[next][1] - mesh.Points[previous][1], mesh.Points[next][2] - mesh.Points[previous][2]);
+        if (!labelSpace.empty())
+        {
+          step = labelSpace[t] * step;
+        }
+        curve.Length += step[curve.Axis];
+        curve.Vertices.push_back(next);
+        curve.ArcLength.push_back(curve.ArcLength.back() + step.norm());
+        previous = next;
+        if (corner[next])
+        {
+          break;
+        }
+        int following = -1;
+        for (const int* f = boundaryEdges.RowBegin(next); f != boundaryEdges.RowEnd(next); ++f)
+        {
+          if (!visited[*f] && pair[*f] == pair[*first])
+          {
+            following = *f;
+            break;
+          }
+        }
+        if (following < 0)
+        {
+          break;
+        }
+        e = following;
+      }
+      if (corner[previous] && previous != v)
+      {
+        curves.push_back(curve);
+      }
+    }
+  }
+  return curves;
 }
 
 PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& topology,
-  const std::vector<int>& labels, const std::vector<Eigen::Matrix3d>& labelSpace)
+  const std::vector<int>& labels, const std::vector<Eigen::Matrix3d>& labelSpace,
+  const std::vector<EdgeLengthTarget>& targets)
 {
   const int np = mesh.NumberOfPoints();
   const int nt = mesh.NumberOfTriangles();
@@ -92,6 +196,18 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
       }
     }
     triplets.emplace_back(unknown[d][0], unknown[d][0], pin);
+    for (const EdgeLengthTarget& target : targets)
+    {
+      const int a = unknown[d][target.Start], b = unknown[d][target.End];
+      if (target.Axis == d && a != b && target.Length != 0.0)
+      {
+        const double w = StiffFactor / (target.Length * target.Length);
+        triplets.emplace_back(a, a, w);
+        triplets.emplace_back(b, b, w);
+        triplets.emplace_back(a, b, -w);
+        triplets.emplace_back(b, a, -w);
+      }
+    }
     Eigen::SparseMatrix<double> system(count[d], count[d]);
     system.setFromTriplets(triplets.begin(), triplets.end());
     solver[d].compute(system);
@@ -129,6 +245,16 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
       }
     }
     rhs[unknown[d][0]] += pin * pinned[d];
+    for (const EdgeLengthTarget& target : targets)
+    {
+      const int a = unknown[d][target.Start], b = unknown[d][target.End];
+      if (target.Axis == d && a != b && target.Length != 0.0)
+      {
+        const double w = StiffFactor / (target.Length * target.Length);
+        rhs[a] -= w * target.Length;
+        rhs[b] += w * target.Length;
+      }
+    }
     const Eigen::VectorXd x = solver[d].solve(rhs);
     for (int v = 0; v < np; ++v)
     {

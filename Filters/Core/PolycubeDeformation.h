@@ -35,11 +35,33 @@ struct PolycubeSurface
   bool Solved = false;
 };
 
+/// A polycube edge: a curve of chart boundary between two corners, running along Axis on the polycube.
+struct PolycubeEdgeCurve
+{
+  std::vector<int> Vertices;     ///< from one corner to the other
+  std::vector<double> ArcLength; ///< of the input surface, from the first vertex, per vertex
+  int Axis = -1;
+  double Length = 0.0; ///< signed length of the curve's label-space edges along Axis, first to last vertex
+};
+
+/// The polycube edges of a labeling with charts `charts` (closed chart boundaries without corners are skipped).
+std::vector<PolycubeEdgeCurve> PolycubeEdgeCurves(const TriangleMesh& mesh, const MeshTopology& topology,
+  const std::vector<int>& labels, const std::vector<int>& charts, const std::vector<Eigen::Matrix3d>& labelSpace);
+
+/// A stiff extra equation of the fit: x_Axis(End) − x_Axis(Start) = Length.
+struct EdgeLengthTarget
+{
+  int Start = -1, End = -1, Axis = -1;
+  double Length = 0.0;
+};
+
 /**
  * @param labelSpace rotation of each triangle into label space (empty: identity everywhere).
+ * @param targets stiff lengths for some polycube edges (the fit alone can shrink a short edge to nothing).
  */
 PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& topology,
-  const std::vector<int>& labels, const std::vector<Eigen::Matrix3d>& labelSpace);
+  const std::vector<int>& labels, const std::vector<Eigen::Matrix3d>& labelSpace,
+  const std::vector<EdgeLengthTarget>& targets = {});
 
 } // namespace polycubehex
 

@@ -1,10 +1,12 @@
 #include "PolycubeUntangling.h"
 
 #include "PolycubeLabeling.h"
+#include "SegmentConnectivity.h"
 
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -30,6 +32,10 @@ struct Constraint
     return value - this->Bound;
   }
 };
+
+constexpr int PatchRounds = 3;
+constexpr int PatchRings = 8;
+constexpr int EpsilonStages = 100;
 
 // Exact optimum of max r subject to the constraints, by enumerating the vertices of the feasible set (every
 // choice of m + 1 tight constraints). A star has about a dozen triangles, so that is at most a few hundred
@@ -90,6 +96,157 @@ double ChebyshevCentre(const std::vector<Constraint>& constraints, int m, double
     }
   }
   return bestR;
+}
+
+// Garanzha et al. 2021, "Foldover-free maps in 50 lines of code": per triangle, with J the Jacobian of the map
+// from the input triangle (flattened isometrically) to its place in the chart's plane, D = det J and
+// χ(D) = (D + sqrt(ε² + D²)) / 2, the energy A (tr JᵀJ + (D² + 1)) / χ(D); minimized while ε shrinks, it
+// drives every D positive without fixing the patch's outline. Returns the energy and its gradient with
+// respect to the free coordinates.
+struct PatchProblem
+{
+  std::vector<int> Triangles;        // of the patch
+  std::vector<Eigen::Matrix2d> Inverse; // per patch triangle: inverse of its reference edge matrix
+  std::vector<double> Area;          // reference areas
+  // Per patch triangle and corner: the unknowns holding its in-plane coordinates (u, v) = (x_d1, s x_d2), -1
+  // where fixed, the fixed values, and the sign s of the triangle's label.
+  std::vector<std::array<int, 2>> Unknown[3];
+  std::vector<Eigen::Vector2d> Fixed[3];
+  std::vector<double> Sign;
+  double Epsilon = 1.0;
+
+  double Energy(const Eigen::VectorXd& z, Eigen::VectorXd* gradient, double* minimumDeterminant) const
+  {
+    double energy = 0.0;
+    if (gradient)
+    {
+      gradient->setZero(z.size());
+    }
+    double worst = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < this->Triangles.size(); ++i)
+    {
+      Eigen::Vector2d p[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::array<int, 2>& u = this->Unknown[k][i];
+        p[k] = Eigen::Vector2d(u[0] >= 0 ? z[u[0]] : this->Fixed[k][i][0],
+          u[1] >= 0 ? this->Sign[i] * z[u[1]] : this->Fixed[k][i][1]);
+      }
+      Eigen::Matrix2d edges;
+      edges.col(0) = p[1] - p[0];
+      edges.col(1) = p[2] - p[0];
+      const Eigen::Matrix2d j = edges * this->Inverse[i];
+      const double d = j.determinant();
+      worst = std::min(worst, d);
+      const double root = std::sqrt(this->Epsilon * this->Epsilon + d * d);
+      const double chi = 0.5 * (d + root);
+      const double chiPrime = 0.5 * (1.0 + d / root);
+      const double numerator = j.squaredNorm() + d * d + 1.0;
+      energy += this->Area[i] * numerator / chi;
+      if (!gradient)
+      {
+        continue;
+      }
+      Eigen::Matrix2d cofactor;
+      cofactor << j(1, 1), -j(1, 0), -j(0, 1), j(0, 0);
+      const Eigen::Matrix2d dj =
+        this->Area[i] * ((2.0 * j + 2.0 * d * cofactor) / chi - numerator * chiPrime / (chi * chi) * cofactor);
+      const Eigen::Matrix2d de = dj * this->Inverse[i].transpose();
+      const Eigen::Vector2d g[3] = { -de.col(0) - de.col(1), de.col(0), de.col(1) };
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::array<int, 2>& u = this->Unknown[k][i];
+        if (u[0] >= 0)
+        {
+          (*gradient)[u[0]] += g[k][0];
+        }
+        if (u[1] >= 0)
+        {
+          (*gradient)[u[1]] += this->Sign[i] * g[k][1];
+        }
+      }
+    }
+    if (minimumDeterminant)
+    {
+      *minimumDeterminant = worst;
+    }
+    return energy;
+  }
+};
+
+// L-BFGS (two-loop recursion, memory 8) with a backtracking Armijo line search.
+void MinimizeLBFGS(const PatchProblem& problem, Eigen::VectorXd& z, int iterations)
+{
+  constexpr int memory = 8;
+  std::vector<Eigen::VectorXd> s, y;
+  std::vector<double> rho;
+  Eigen::VectorXd gradient;
+  double energy = problem.Energy(z, &gradient, nullptr);
+  for (int iteration = 0; iteration < iterations; ++iteration)
+  {
+    Eigen::VectorXd q = gradient;
+    std::vector<double> alpha(s.size());
+    for (int k = static_cast<int>(s.size()) - 1; k >= 0; --k)
+    {
+      alpha[k] = rho[k] * s[k].dot(q);
+      q -= alpha[k] * y[k];
+    }
+    if (!s.empty())
+    {
+      q *= s.back().dot(y.back()) / y.back().squaredNorm();
+    }
+    for (size_t k = 0; k < s.size(); ++k)
+    {
+      q += s[k] * (alpha[k] - rho[k] * y[k].dot(q));
+    }
+    Eigen::VectorXd direction = -q;
+    if (direction.dot(gradient) >= 0.0)
+    {
+      direction = -gradient;
+      s.clear();
+      y.clear();
+      rho.clear();
+    }
+    double step = 1.0;
+    Eigen::VectorXd next, nextGradient;
+    double nextEnergy = energy;
+    bool accepted = false;
+    for (int trial = 0; trial < 40; ++trial, step *= 0.5)
+    {
+      next = z + step * direction;
+      nextEnergy = problem.Energy(next, &nextGradient, nullptr);
+      if (std::isfinite(nextEnergy) && nextEnergy <= energy + 1e-4 * step * direction.dot(gradient))
+      {
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted)
+    {
+      return;
+    }
+    const Eigen::VectorXd ds = next - z, dy = nextGradient - gradient;
+    if (ds.dot(dy) > 1e-16)
+    {
+      s.push_back(ds);
+      y.push_back(dy);
+      rho.push_back(1.0 / ds.dot(dy));
+      if (static_cast<int>(s.size()) > memory)
+      {
+        s.erase(s.begin());
+        y.erase(y.begin());
+        rho.erase(rho.begin());
+      }
+    }
+    const double change = energy - nextEnergy;
+    z = next;
+    gradient = nextGradient;
+    energy = nextEnergy;
+    if (change <= 1e-12 * std::abs(energy))
+    {
+      return;
+    }
+  }
 }
 } // namespace
 
@@ -250,6 +407,200 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
     const int before = remaining;
     remaining = countFlipped();
     if (!moved || before - remaining < std::max(1, before / 100))
+    {
+      break;
+    }
+  }
+  return remaining;
+}
+
+int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, const std::vector<int>& labels,
+  double flipThreshold, std::vector<Vec3>& x)
+{
+  const int nt = mesh.NumberOfTriangles();
+  const CompressedRows& vertexTriangles = topology.GetVertexTriangles();
+  auto flipped = [&](int t) { return SignedPolycubeArea(mesh, labels, x, t) <= flipThreshold; };
+  auto countFlipped = [&]() {
+    int n = 0;
+    for (int t = 0; t < nt; ++t)
+    {
+      n += flipped(t) ? 1 : 0;
+    }
+    return n;
+  };
+  std::vector<int> chart;
+  const int charts = LabelComponents(TriangleGraph(mesh, topology), labels, chart);
+  int remaining = countFlipped();
+  for (int round = 0; round < PatchRounds && remaining > 0; ++round)
+  {
+    bool improved = false;
+    for (int c = 0; c < charts; ++c)
+    {
+      // The patch: the triangles within PatchRings vertex rings of the chart's flipped ones, in any chart.
+      std::vector<int> depth(nt, -1), frontier;
+      for (int t = 0; t < nt; ++t)
+      {
+        if (chart[t] == c && flipped(t))
+        {
+          depth[t] = 0;
+          frontier.push_back(t);
+        }
+      }
+      if (frontier.empty())
+      {
+        continue;
+      }
+      std::vector<int> patch = frontier;
+      for (int ring = 1; ring <= PatchRings; ++ring)
+      {
+        std::vector<int> next;
+        for (int t : frontier)
+        {
+          for (int v : mesh.Triangles[t])
+          {
+            for (const int* u = vertexTriangles.RowBegin(v); u != vertexTriangles.RowEnd(v); ++u)
+            {
+              if (depth[*u] < 0)
+              {
+                depth[*u] = ring;
+                next.push_back(*u);
+              }
+            }
+          }
+        }
+        std::sort(next.begin(), next.end());
+        patch.insert(patch.end(), next.begin(), next.end());
+        frontier.swap(next);
+      }
+      std::sort(patch.begin(), patch.end());
+      // Unknowns: the free axes (those no chart fixes) of the vertices all of whose triangles are in the patch.
+      std::vector<std::array<int, 3>> unknown(mesh.NumberOfPoints(), { -2, -2, -2 });
+      std::vector<std::pair<int, int>> unknowns; // (vertex, axis)
+      for (int t : patch)
+      {
+        for (int v : mesh.Triangles[t])
+        {
+          if (unknown[v][0] != -2)
+          {
+            continue;
+          }
+          bool inside = true;
+          int fixedAxes = 0;
+          for (const int* u = vertexTriangles.RowBegin(v); u != vertexTriangles.RowEnd(v); ++u)
+          {
+            inside = inside && depth[*u] >= 0;
+            fixedAxes |= 1 << (labels[*u] / 2);
+          }
+          for (int axis = 0; axis < 3; ++axis)
+          {
+            unknown[v][axis] = -1;
+            if (inside && !(fixedAxes & (1 << axis)))
+            {
+              unknown[v][axis] = static_cast<int>(unknowns.size());
+              unknowns.emplace_back(v, axis);
+            }
+          }
+        }
+      }
+      if (unknowns.empty())
+      {
+        continue;
+      }
+      PatchProblem problem;
+      for (int t : patch)
+      {
+        const Triangle& tri = mesh.Triangles[t];
+        const Eigen::Vector3d a(mesh.Points[tri[0]][0], mesh.Points[tri[0]][1], mesh.Points[tri[0]][2]);
+        const Eigen::Vector3d e1 =
+          Eigen::Vector3d(mesh.Points[tri[1]][0], mesh.Points[tri[1]][1], mesh.Points[tri[1]][2]) - a;
+        const Eigen::Vector3d e2 =
+          Eigen::Vector3d(mesh.Points[tri[2]][0], mesh.Points[tri[2]][1], mesh.Points[tri[2]][2]) - a;
+        const double l1 = e1.norm(), twiceArea = e1.cross(e2).norm();
+        if (!(l1 > 0.0) || !(twiceArea > 0.0))
+        {
+          continue;
+        }
+        Eigen::Matrix2d reference;
+        reference << l1, e1.dot(e2) / l1, 0.0, twiceArea / l1;
+        const int d = labels[t] / 2, d1 = (d + 1) % 3, d2 = (d + 2) % 3;
+        const double sign = labels[t] % 2 == 0 ? 1.0 : -1.0;
+        problem.Triangles.push_back(t);
+        problem.Inverse.push_back(reference.inverse());
+        problem.Area.push_back(0.5 * twiceArea);
+        problem.Sign.push_back(sign);
+        for (int k = 0; k < 3; ++k)
+        {
+          const int v = tri[k];
+          problem.Unknown[k].push_back({ unknown[v][d1], unknown[v][d2] });
+          problem.Fixed[k].push_back(Eigen::Vector2d(x[v][d1], sign * x[v][d2]));
+        }
+      }
+      double meanArea = 0.0;
+      for (double a : problem.Area)
+      {
+        meanArea += a / problem.Area.size();
+      }
+      for (double& a : problem.Area)
+      {
+        a /= meanArea; // relative, so that ε and the energies do not depend on the model's size
+      }
+      Eigen::VectorXd z(unknowns.size());
+      for (size_t i = 0; i < unknowns.size(); ++i)
+      {
+        z[i] = x[unknowns[i].first][unknowns[i].second];
+      }
+      // The scale of J (the polycube against the input: they differ by the lattice's cell size, for instance).
+      double scale = 0.0;
+      {
+        Eigen::VectorXd dummy;
+        for (size_t i = 0; i < problem.Triangles.size(); ++i)
+        {
+          Eigen::Vector2d p[3];
+          for (int k = 0; k < 3; ++k)
+          {
+            p[k] = problem.Fixed[k][i];
+          }
+          Eigen::Matrix2d edges;
+          edges.col(0) = p[1] - p[0];
+          edges.col(1) = p[2] - p[0];
+          scale += std::abs((edges * problem.Inverse[i]).determinant()) / problem.Triangles.size();
+        }
+      }
+      scale = std::sqrt(std::max(scale, 1e-300));
+      for (Eigen::Matrix2d& inverse : problem.Inverse)
+      {
+        inverse /= scale;
+      }
+      double minimum = 0.0;
+      double energy = problem.Energy(z, nullptr, &minimum);
+      problem.Epsilon = std::max(1e-3, 2.0 * std::abs(minimum));
+      for (int stage = 0; stage < EpsilonStages && minimum <= 0.0; ++stage)
+      {
+        MinimizeLBFGS(problem, z, 300);
+        const double before = energy;
+        energy = problem.Energy(z, nullptr, &minimum);
+        const double sigma = std::max(1.0 - energy / before, 0.1);
+        const double mu = (1.0 - sigma) * 0.5 * (minimum + std::sqrt(problem.Epsilon * problem.Epsilon + minimum * minimum));
+        problem.Epsilon = minimum < mu ? 2.0 * std::sqrt(mu * (mu - minimum)) : 1e-10;
+        energy = problem.Energy(z, nullptr, &minimum);
+      }
+      const std::vector<Vec3> previous = x;
+      for (size_t i = 0; i < unknowns.size(); ++i)
+      {
+        x[unknowns[i].first][unknowns[i].second] = z[i];
+      }
+      const int after = countFlipped();
+      if (after < remaining)
+      {
+        remaining = after;
+        improved = true;
+      }
+      else
+      {
+        x = previous;
+      }
+    }
+    if (!improved)
     {
       break;
     }
