@@ -3,7 +3,9 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <limits>
 #include <map>
+#include <set>
 
 namespace polycubehex
 {
@@ -42,6 +44,33 @@ void Pillow(HexMesh& mesh, std::vector<Vec3>& parametric, ParametricMap& map, do
       ++edges[v];
     }
   }
+  // The inward depth available at each boundary vertex: its shortest hex edge that is not on the boundary
+  // surface. In a part one cell thick that edge crosses to the other side, and both sides moving by a
+  // fraction of it cannot meet (moving by the boundary edge length folded the thin parts of the rocker arm).
+  std::set<std::pair<int, int>> onSurface;
+  for (const Quad& quad : quads)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      onSurface.emplace(std::min(quad[k], quad[(k + 1) % 4]), std::max(quad[k], quad[(k + 1) % 4]));
+    }
+  }
+  std::vector<double> inward(np, std::numeric_limits<double>::infinity());
+  const CompressedRows neighbours = HexVertexNeighbors(mesh);
+  for (int v = 0; v < np; ++v)
+  {
+    if (normals[v].empty())
+    {
+      continue;
+    }
+    for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
+    {
+      if (!onSurface.count({ std::min(v, *w), std::max(v, *w) }))
+      {
+        inward[v] = std::min(inward[v], (V(mesh.Points[*w]) - V(mesh.Points[v])).norm());
+      }
+    }
+  }
   std::vector<int> copy(np, -1);
   for (int v = 0; v < np; ++v)
   {
@@ -68,7 +97,7 @@ void Pillow(HexMesh& mesh, std::vector<Vec3>& parametric, ParametricMap& map, do
       }
       parametricOffset[face.first / 2] += face.first % 2 == 0 ? 1.0 : -1.0;
     }
-    const double step = depth * length[v] / std::max(edges[v], 1);
+    const double step = depth * std::min(length[v] / std::max(edges[v], 1), inward[v]);
     for (int c = 0; c < 3; ++c)
     {
       mesh.Points[v][c] -= step * offset[c];

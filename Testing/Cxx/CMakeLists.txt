@@ -37,6 +37,7 @@ polycubehex_filter_test(TestSLOSegmentationImage
   ARGS "${data_dir}" -V "${baseline_dir}/TestSLOSegmentationImage.png" -T "${temporary_dir}")
 set_tests_properties(Filters.TestSLOSegmentationImage PROPERTIES LABELS rendering)
 polycubehex_filter_test(TestGHBECVTPolycube ARGS "${data_dir}")
+polycubehex_filter_test(TestGHBECVTPolycubeSharedData ARGS "${POLYCUBEHEX_SHARED_DATA_DIR}")
 polycubehex_filter_test(TestPolycubeHexMesher ARGS "${data_dir}")
 polycubehex_filter_test(TestPolycubeHexMesherSharedData ARGS "${POLYCUBEHEX_SHARED_DATA_DIR}")
 polycubehex_filter_test(TestPolycubeHexMesherImage
