@@ -42,6 +42,20 @@ double HexScaledJacobian(const std::array<Vec3, 8>& corners)
   return worst;
 }
 
+void HexCornerJacobians(const HexMesh& mesh, int hex, double values[8])
+{
+  const Hex& h = mesh.Hexes[hex];
+  for (int c = 0; c < 8; ++c)
+  {
+    const Eigen::Vector3d p = V(mesh.Points[h[c]]);
+    const Eigen::Vector3d e1 = V(mesh.Points[h[CornerEdges[c][0]]]) - p;
+    const Eigen::Vector3d e2 = V(mesh.Points[h[CornerEdges[c][1]]]) - p;
+    const Eigen::Vector3d e3 = V(mesh.Points[h[CornerEdges[c][2]]]) - p;
+    const double lengths = e1.norm() * e2.norm() * e3.norm();
+    values[c] = lengths > 0.0 ? e1.dot(e2.cross(e3)) / lengths : -1.0;
+  }
+}
+
 double HexScaledJacobian(const HexMesh& mesh, int hex)
 {
   std::array<Vec3, 8> corners;

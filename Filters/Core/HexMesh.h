@@ -33,6 +33,9 @@ struct HexMesh
 double HexScaledJacobian(const std::array<Vec3, 8>& corners);
 double HexScaledJacobian(const HexMesh& mesh, int hex);
 
+/// The scaled Jacobian at each of the 8 corners (HexScaledJacobian is their minimum).
+void HexCornerJacobians(const HexMesh& mesh, int hex, double corners[8]);
+
 /// Signed volume of one hex (the mean of its corner tetrahedra; positive for a well-oriented hex).
 double HexVolume(const HexMesh& mesh, int hex);
 

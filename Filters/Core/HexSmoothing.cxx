@@ -50,23 +50,35 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
       }
     }
   }
+  // A soft minimum over every corner of every hex around v: smooth where a hex's own minimum switches corners.
+  std::vector<double> softValues;
   auto softAround = [&](int v) {
-    double values[64];
-    int n = 0;
+    softValues.clear();
     double worst = std::numeric_limits<double>::infinity();
-    for (const int* h = hexes.RowBegin(v); h != hexes.RowEnd(v) && n < 64; ++h)
+    for (const int* h = hexes.RowBegin(v); h != hexes.RowEnd(v); ++h)
     {
-      values[n] = HexScaledJacobian(mesh, *h);
-      worst = std::min(worst, values[n++]);
+      double corners[8];
+      HexCornerJacobians(mesh, *h, corners);
+      for (double c : corners)
+      {
+        softValues.push_back(c);
+        worst = std::min(worst, c);
+      }
     }
     double sum = 0.0;
-    for (int k = 0; k < n; ++k)
+    for (double c : softValues)
     {
-      sum += std::exp(-SoftMinimumSharpness * (values[k] - worst));
+      sum += std::exp(-SoftMinimumSharpness * (c - worst));
     }
     return worst - std::log(sum) / SoftMinimumSharpness;
   };
+  // Vertices of inverted hexes: validity comes before keeping a crease sharp.
+  std::vector<char> unlocked(np, 0);
   auto movable = [&](int v) {
+    if (unlocked[v] && map.OnBoundary[v] && parameters.ProjectToSurface && map.Surface[v].Triangle >= 0)
+    {
+      return true;
+    }
     if (!map.OnBoundary[v])
     {
       return true;
@@ -141,12 +153,39 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
     ReportProgress(progress, double(sweep + 1) / total);
   }
 
+  // Two passes, each first unlocking the crease vertices around the hexes still inverted (validity first); the
+  // second only if some still are.
+  for (int pass = 0; pass < 2; ++pass)
+  {
+  bool inverted = false;
+  for (int h = 0; h < mesh.NumberOfHexes(); ++h)
+  {
+    if (HexScaledJacobian(mesh, h) <= 0.0)
+    {
+      inverted = true;
+      for (int v : mesh.Hexes[h])
+      {
+        for (const int* around = hexes.RowBegin(v); around != hexes.RowEnd(v); ++around)
+        {
+          for (int w : mesh.Hexes[*around])
+          {
+            unlocked[w] = 1; // the hexes around it too: room to move
+          }
+        }
+      }
+    }
+  }
+  if (!inverted && pass == 1)
+  {
+    break;
+  }
   for (int iteration = 0; iteration < parameters.OptimizationIterations; ++iteration)
   {
     std::vector<int> active;
     for (int h = 0; h < mesh.NumberOfHexes(); ++h)
     {
-      if (HexScaledJacobian(mesh, h) < parameters.QualityThreshold)
+      const double quality = HexScaledJacobian(mesh, h);
+      if (quality < parameters.QualityThreshold)
       {
         active.insert(active.end(), mesh.Hexes[h].begin(), mesh.Hexes[h].end());
       }
@@ -211,6 +250,7 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
     {
       break;
     }
+  }
   }
   ReportProgress(progress, 1.0);
   return kept;

@@ -5,9 +5,10 @@
  * Smoothing sweeps (ALGORITHMS.md §4, as the authors' pipeline): an interior vertex moves to the mean of its
  * edge neighbours, a boundary vertex inside a polycube face to the mean of its boundary neighbours and then
  * back onto the input surface (SurfaceProjection.h); a move is kept only if the worst scaled Jacobian of the
- * hexes around the vertex does not get worse. Boundary vertices on polycube edges and corners stay, so that the
- * shape's features stay. Then optimization of the worst elements: every vertex of a hex below the quality
- * threshold climbs the gradient (central differences) of the worst scaled Jacobian around it, with a halving
+ * hexes around the vertex does not get worse. Boundary vertices on polycube edges and corners at a crease of the
+ * input (a normal turning by more than 30° nearby) stay, so that sharp features stay, unless a hex around them
+ * is inverted. Then optimization of the worst elements: every vertex of a hex below the quality threshold
+ * climbs the gradient (central differences) of a soft minimum of the corner scaled Jacobians around it, with a halving
  * line search, boundary moves projected, each step kept only if it improves.
  *
  * Preconditions: `map` describes `mesh` (same vertices); the surface points are on `input`.
