@@ -20,7 +20,7 @@ namespace
 constexpr double MaxPatchFlippedFraction = 0.02;
 constexpr int LengthRounds = 3;
 constexpr int MaxRelabelFlipped = 20;
-constexpr int MaxRelabelTrials = 12;
+constexpr int MaxRelabelTrials = 8;
 
 // Rows of `rings` restricted to one pre-segment and renumbered within it.
 CompressedRows RestrictRings(const CompressedRows& rings, const std::vector<int>& members, const std::vector<int>& local)

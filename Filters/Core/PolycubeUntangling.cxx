@@ -33,9 +33,9 @@ struct Constraint
   }
 };
 
-constexpr int PatchRounds = 3;
-constexpr int PatchRings = 8;
-constexpr int EpsilonStages = 100;
+constexpr int PatchRounds = 2;
+constexpr int PatchRings = 5;
+constexpr int EpsilonStages = 50;
 
 // Exact optimum of max r subject to the constraints, by enumerating the vertices of the feasible set (every
 // choice of m + 1 tight constraints). A star has about a dozen triangles, so that is at most a few hundred
@@ -576,7 +576,7 @@ int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, cons
       problem.Epsilon = std::max(1e-3, 2.0 * std::abs(minimum));
       for (int stage = 0; stage < EpsilonStages && minimum <= 0.0; ++stage)
       {
-        MinimizeLBFGS(problem, z, 300);
+        MinimizeLBFGS(problem, z, 100);
         const double before = energy;
         energy = problem.Energy(z, nullptr, &minimum);
         const double sigma = std::max(1.0 - energy / before, 0.1);

@@ -243,6 +243,19 @@ void TestDeterminismAndErrors(const std::string& data)
 {
   auto lBlock = filtertesting::ReadSurface(data + "/l_block.vtp");
   CHECK(Build(lBlock, true).Labels == Build(lBlock, true).Labels);
+  // The T goes through the untangling stages: the same polycube surface to the bit.
+  auto tJunction = filtertesting::ReadSurface(data + "/t_junction.vtp");
+  const Polycube once = Build(tJunction, true), again = Build(tJunction, true);
+  CHECK(once.Labels == again.Labels);
+  bool same = once.Surface->GetNumberOfPoints() == again.Surface->GetNumberOfPoints();
+  for (vtkIdType p = 0; same && p < once.Surface->GetNumberOfPoints(); ++p)
+  {
+    double a[3], b[3];
+    once.Surface->GetPoint(p, a);
+    again.Surface->GetPoint(p, b);
+    same = a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+  }
+  CHECK(same);
 
   // A surface on input port 1 is not a skeleton.
   vtkNew<vtkSphereSource> sphere;
