@@ -186,7 +186,8 @@ int vtkPolycubeHexMesher::RequestData(
     polycubehex::AddFieldValue(field, "NumberOfInvertedCells", inverted);
     polycubehex::AddFieldValues(field, "HausdorffDistance", { distance });
     polycubehex::AddFieldValues(field, "RelativeHausdorffDistance", { diagonal > 0.0 ? distance / diagonal : 0.0 });
-    polycubehex::AddFieldValues(field, "CellSize", { parameters.CellSize });
+    polycubehex::AddFieldValues(field, "CellSize", { result.CellSize });
+    polycubehex::AddFieldValue(field, "GridAttempts", result.Attempts);
     polycubehex::AddFieldValue(field, "GridCells", result.GridHexes);
     polycubehex::AddFieldValues(field, "Seconds",
       { result.Seconds[0], result.Seconds[1], result.Seconds[2], result.Seconds[3], qualitySeconds });

@@ -3,12 +3,15 @@
 #include "Pillowing.h"
 #include "PolycubeGrid.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace polycubehex
 {
 
-HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>& polycube,
+namespace
+{
+HexMesherResult MeshPolycubeOnce(const TriangleMesh& input, const std::vector<Vec3>& polycube,
   const std::vector<int>& labels, const HexMesherParameters& parameters, const ProgressCallback& progress)
 {
   HexMesherResult result;
@@ -79,6 +82,65 @@ HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>&
   result.OnBoundary = map.OnBoundary;
   ReportProgress(progress, 1.0);
   return result;
+}
+
+int InvertedHexes(const HexMesh& mesh, double* minimum)
+{
+  int inverted = 0;
+  *minimum = 1.0;
+  for (int h = 0; h < mesh.NumberOfHexes(); ++h)
+  {
+    const double quality = HexScaledJacobian(mesh, h);
+    *minimum = std::min(*minimum, quality);
+    inverted += quality <= 0.0 ? 1 : 0;
+  }
+  return inverted;
+}
+} // namespace
+
+HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>& polycube,
+  const std::vector<int>& labels, const HexMesherParameters& parameters, const ProgressCallback& progress)
+{
+  // A grid that leaves an inverted hex is tried again with smaller cells (the fold usually sits where a part is
+  // one or two cells thick); the first without one is kept, else the one with the fewest, then the best.
+  constexpr double Factors[] = { 1.0, 0.85, 0.7, 0.6 };
+  HexMesherResult best;
+  int bestInverted = -1;
+  double bestMinimum = -2.0;
+  int attempt = 0;
+  for (double factor : Factors)
+  {
+    HexMesherParameters scaled = parameters;
+    scaled.CellSize = parameters.CellSize * factor;
+    const double base = attempt == 0 ? 0.0 : 0.9;
+    HexMesherResult result = MeshPolycubeOnce(input, polycube, labels, scaled,
+      [&](double f) { ReportProgress(progress, attempt == 0 ? 0.9 * f : base + 0.1 * f * 0.9); });
+    ++attempt;
+    if (!result.Error.empty())
+    {
+      if (bestInverted < 0)
+      {
+        best = std::move(result);
+      }
+      break;
+    }
+    double minimum = 0.0;
+    const int inverted = InvertedHexes(result.Mesh, &minimum);
+    if (bestInverted < 0 || inverted < bestInverted || (inverted == bestInverted && minimum > bestMinimum))
+    {
+      best = std::move(result);
+      best.CellSize = scaled.CellSize;
+      best.Attempts = attempt;
+      bestInverted = inverted;
+      bestMinimum = minimum;
+    }
+    if (inverted == 0)
+    {
+      break;
+    }
+  }
+  ReportProgress(progress, 1.0);
+  return best;
 }
 
 } // namespace polycubehex

@@ -32,10 +32,16 @@ struct HexMesherResult
   std::vector<char> OnBoundary;    ///< per vertex
   QuantizedPolycube Quantized;
   int GridHexes = 0;               ///< before pillowing
+  double CellSize = 0.0;           ///< the cell size used (smaller than asked when the first grid left an inverted hex)
+  int Attempts = 1;                ///< grids tried
   std::string Error;               ///< names the stage and the reason; empty on success
   double Seconds[4] = { 0, 0, 0, 0 }; ///< quantization + grid, mapping, pillowing, smoothing
 };
 
+/**
+ * When a grid leaves an inverted hex, grids of 0.85, 0.7 and 0.6 times the cell size are tried in turn; the
+ * first without an inverted hex is kept (else the one with the fewest, then the best minimum).
+ */
 HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>& polycube,
   const std::vector<int>& labels, const HexMesherParameters& parameters, const ProgressCallback& progress = {});
 

@@ -136,6 +136,7 @@ def mesh_surface(surface, cell_size=0.03, target_cells=0, pillowing=True, segmen
             "cells": grid.GetNumberOfCells(),
             "grid_cells": int(_field(grid, "GridCells")),
             "cell_size": _field(grid, "CellSize"),
+            "grid_attempts": int(_field(grid, "GridAttempts")),
             "min_scaled_jacobian": _field(grid, "MinScaledJacobian"),
             "mean_scaled_jacobian": _field(grid, "MeanScaledJacobian"),
             "inverted": int(_field(grid, "NumberOfInvertedCells")),
