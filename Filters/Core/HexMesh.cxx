@@ -26,9 +26,10 @@ Eigen::Vector3d V(const Vec3& p)
 }
 } // namespace
 
-double HexScaledJacobian(const std::array<Vec3, 8>& corners)
+namespace
 {
-  double worst = 1.0;
+void CornerJacobians(const std::array<Vec3, 8>& corners, double values[8])
+{
   for (int c = 0; c < 8; ++c)
   {
     const Eigen::Vector3d p = V(corners[c]);
@@ -36,34 +37,36 @@ double HexScaledJacobian(const std::array<Vec3, 8>& corners)
     const Eigen::Vector3d e2 = V(corners[CornerEdges[c][1]]) - p;
     const Eigen::Vector3d e3 = V(corners[CornerEdges[c][2]]) - p;
     const double lengths = e1.norm() * e2.norm() * e3.norm();
-    const double value = lengths > 0.0 ? e1.dot(e2.cross(e3)) / lengths : -1.0;
-    worst = std::min(worst, value);
-  }
-  return worst;
-}
-
-void HexCornerJacobians(const HexMesh& mesh, int hex, double values[8])
-{
-  const Hex& h = mesh.Hexes[hex];
-  for (int c = 0; c < 8; ++c)
-  {
-    const Eigen::Vector3d p = V(mesh.Points[h[c]]);
-    const Eigen::Vector3d e1 = V(mesh.Points[h[CornerEdges[c][0]]]) - p;
-    const Eigen::Vector3d e2 = V(mesh.Points[h[CornerEdges[c][1]]]) - p;
-    const Eigen::Vector3d e3 = V(mesh.Points[h[CornerEdges[c][2]]]) - p;
-    const double lengths = e1.norm() * e2.norm() * e3.norm();
     values[c] = lengths > 0.0 ? e1.dot(e2.cross(e3)) / lengths : -1.0;
   }
 }
 
-double HexScaledJacobian(const HexMesh& mesh, int hex)
+std::array<Vec3, 8> Corners(const HexMesh& mesh, int hex)
 {
   std::array<Vec3, 8> corners;
   for (int c = 0; c < 8; ++c)
   {
     corners[c] = mesh.Points[mesh.Hexes[hex][c]];
   }
-  return HexScaledJacobian(corners);
+  return corners;
+}
+} // namespace
+
+double HexScaledJacobian(const std::array<Vec3, 8>& corners)
+{
+  double values[8];
+  CornerJacobians(corners, values);
+  return *std::min_element(values, values + 8);
+}
+
+void HexCornerJacobians(const HexMesh& mesh, int hex, double values[8])
+{
+  CornerJacobians(Corners(mesh, hex), values);
+}
+
+double HexScaledJacobian(const HexMesh& mesh, int hex)
+{
+  return HexScaledJacobian(Corners(mesh, hex));
 }
 
 double HexVolume(const HexMesh& mesh, int hex)

@@ -248,6 +248,7 @@ void MinimizeLBFGS(const PatchProblem& problem, Eigen::VectorXd& z, int iteratio
     }
   }
 }
+int CountFlipped(const TriangleMesh& mesh, const std::vector<int>& labels, const std::vector<Vec3>& x, double threshold);
 } // namespace
 
 double SignedPolycubeArea(const TriangleMesh& mesh, const std::vector<int>& labels, const std::vector<Vec3>& x, int t)
@@ -258,6 +259,19 @@ double SignedPolycubeArea(const TriangleMesh& mesh, const std::vector<int>& labe
   const Eigen::Vector3d c(x[tri[2]][0], x[tri[2]][1], x[tri[2]][2]);
   return (b - a).cross(c - a).dot(LabelDirection(labels[t]));
 }
+
+namespace
+{
+int CountFlipped(const TriangleMesh& mesh, const std::vector<int>& labels, const std::vector<Vec3>& x, double threshold)
+{
+  int n = 0;
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    n += SignedPolycubeArea(mesh, labels, x, t) <= threshold ? 1 : 0;
+  }
+  return n;
+}
+} // namespace
 
 int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, const std::vector<int>& labels,
   double flipThreshold, int maxSweeps, std::vector<Vec3>& x)
@@ -276,14 +290,7 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
   }
   const double tolerance = 1e-12 * std::max(BoundingBoxDiagonal(x), 1e-300);
   auto flipped = [&](int t) { return SignedPolycubeArea(mesh, labels, x, t) <= flipThreshold; };
-  auto countFlipped = [&]() {
-    int n = 0;
-    for (int t = 0; t < nt; ++t)
-    {
-      n += flipped(t) ? 1 : 0;
-    }
-    return n;
-  };
+  auto countFlipped = [&]() { return CountFlipped(mesh, labels, x, flipThreshold); };
 
   int remaining = countFlipped();
   std::vector<Constraint> constraints;
@@ -420,14 +427,7 @@ int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, cons
   const int nt = mesh.NumberOfTriangles();
   const CompressedRows& vertexTriangles = topology.GetVertexTriangles();
   auto flipped = [&](int t) { return SignedPolycubeArea(mesh, labels, x, t) <= flipThreshold; };
-  auto countFlipped = [&]() {
-    int n = 0;
-    for (int t = 0; t < nt; ++t)
-    {
-      n += flipped(t) ? 1 : 0;
-    }
-    return n;
-  };
+  auto countFlipped = [&]() { return CountFlipped(mesh, labels, x, flipThreshold); };
   std::vector<int> chart;
   const int charts = LabelComponents(TriangleGraph(mesh, topology), labels, chart);
   int remaining = countFlipped();
