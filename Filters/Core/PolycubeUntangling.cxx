@@ -552,7 +552,6 @@ int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, cons
       // The scale of J (the polycube against the input: they differ by the lattice's cell size, for instance).
       double scale = 0.0;
       {
-        Eigen::VectorXd dummy;
         for (size_t i = 0; i < problem.Triangles.size(); ++i)
         {
           Eigen::Vector2d p[3];
