@@ -36,11 +36,11 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
   double flipThreshold, int maxSweeps, std::vector<Vec3>& coordinates);
 
 /**
- * The second stage of UntanglePolycube, for what single moves cannot unfold (a fan squeezed into the reflex
- * corner of a face): per chart with flipped triangles, a patch of PatchRings rings around them is laid out
- * again in the chart's plane by the foldover-free map of Garanzha et al. 2021 (the map from the input
- * triangles minimizing a regularized distortion whose ε shrinks, by L-BFGS), the patch's outline fixed; kept
- * when the flipped triangles decrease.
+ * For what single moves cannot unfold (a fan squeezed into the reflex corner of a face): per chart with flipped
+ * triangles, a patch of 5 vertex rings around them — in every chart it reaches, each vertex moving along the
+ * axes that no chart fixes — is laid out again by the foldover-free map of Garanzha et al. 2021 (the map from
+ * the input triangles, flattened, minimizing a regularized distortion while its ε shrinks, by L-BFGS), each
+ * triangle in its own chart's plane, the patch's outline fixed; kept when the flipped triangles decrease.
  * @return the number of flipped triangles left.
  */
 int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, const std::vector<int>& labels,
