@@ -19,8 +19,8 @@ namespace
 // only spend time.
 constexpr double MaxPatchFlippedFraction = 0.02;
 constexpr int LengthRounds = 3;
-constexpr int MaxRelabelFlipped = 20;
-constexpr int MaxRelabelTrials = 8;
+constexpr int MaxRelabelFlipped = 120;
+constexpr int MaxRelabelTrials = 16;
 
 // Rows of `rings` restricted to one pre-segment and renumbered within it.
 CompressedRows RestrictRings(const CompressedRows& rings, const std::vector<int>& members, const std::vector<int>& local)
