@@ -112,9 +112,10 @@ HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>&
   {
     HexMesherParameters scaled = parameters;
     scaled.CellSize = parameters.CellSize * factor;
-    const double base = attempt == 0 ? 0.0 : 0.9;
-    HexMesherResult result = MeshPolycubeOnce(input, polycube, labels, scaled,
-      [&](double f) { ReportProgress(progress, attempt == 0 ? 0.9 * f : base + 0.1 * f * 0.9); });
+    // The first grid takes the progress bar to 0.9, a retry only within the last tenth.
+    const double from = attempt == 0 ? 0.0 : 0.9, span = attempt == 0 ? 0.9 : 0.09;
+    HexMesherResult result = MeshPolycubeOnce(
+      input, polycube, labels, scaled, [&](double f) { ReportProgress(progress, from + span * f); });
     ++attempt;
     if (!result.Error.empty())
     {

@@ -166,11 +166,15 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
   // runs once, on the final labeling, when few triangles are left folded.
   if (surface.FlippedTriangles > 0 && surface.FlippedTriangles <= MaxPatchFlippedFraction * nt && check.Valid())
   {
-    auto untangle = [&](PolycubeSurface& s) {
-      const double diagonal = BoundingBoxDiagonal(s.Coordinates);
-      s.FlippedTriangles = UntanglePatches(mesh, topology, result.Labels, 1e-12 * diagonal * diagonal, s.Coordinates);
+    // The patch stage for a candidate that single moves left folded, but not too much.
+    auto untangle = [&](const std::vector<int>& labels, PolycubeSurface& s) {
+      if (s.FlippedTriangles > 0 && s.FlippedTriangles <= MaxPatchFlippedFraction * nt)
+      {
+        const double diagonal = BoundingBoxDiagonal(s.Coordinates);
+        s.FlippedTriangles = UntanglePatches(mesh, topology, labels, 1e-12 * diagonal * diagonal, s.Coordinates);
+      }
     };
-    untangle(surface);
+    untangle(result.Labels, surface);
     // What is left sits on polycube edges that the fit shrank to almost nothing: those shorter than a quarter
     // of their label-space length get a stiff equation for half of it, and the fit and untangling run again.
     const std::vector<PolycubeEdgeCurve> curves = PolycubeEdgeCurves(mesh, topology, result.Labels, check.Charts, labelSpace);
@@ -180,7 +184,7 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
       const size_t before = targets.size();
       for (const PolycubeEdgeCurve& curve : curves)
       {
-        const int a = curve.Vertices.front(), b = curve.Vertices.back();
+        const int a = curve.Start, b = curve.End;
         const double length = surface.Coordinates[b][curve.Axis] - surface.Coordinates[a][curve.Axis];
         if (length * curve.Length < 0.25 * curve.Length * curve.Length)
         {
@@ -192,10 +196,7 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
         break;
       }
       PolycubeSurface candidate = DeformToPolycube(mesh, topology, result.Labels, labelSpace, targets);
-      if (candidate.FlippedTriangles > 0 && candidate.FlippedTriangles <= MaxPatchFlippedFraction * nt)
-      {
-        untangle(candidate);
-      }
+      untangle(result.Labels, candidate);
       if (candidate.FlippedTriangles >= surface.FlippedTriangles)
       {
         break;
@@ -251,11 +252,7 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
           continue;
         }
         PolycubeSurface candidate = DeformToPolycube(mesh, topology, labels, labelSpace);
-        if (candidate.FlippedTriangles > 0 && candidate.FlippedTriangles <= MaxPatchFlippedFraction * nt)
-        {
-          const double diagonal = BoundingBoxDiagonal(candidate.Coordinates);
-          candidate.FlippedTriangles = UntanglePatches(mesh, topology, labels, 1e-12 * diagonal * diagonal, candidate.Coordinates);
-        }
+        untangle(labels, candidate);
         if (candidate.FlippedTriangles < surface.FlippedTriangles)
         {
           result.Labels = labels;

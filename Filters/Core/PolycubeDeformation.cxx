@@ -76,8 +76,7 @@ std::vector<PolycubeEdgeCurve> PolycubeEdgeCurves(const TriangleMesh& mesh, cons
       }
       const int t1 = edgeTriangles.RowBegin(*first)[0], t2 = edgeTriangles.RowBegin(*first)[1];
       PolycubeEdgeCurve curve;
-      curve.Vertices.push_back(v);
-      curve.ArcLength.push_back(0.0);
+      curve.Start = v;
       curve.Axis = 3 - labels[t1] / 2 - labels[t2] / 2;
       int previous = v, e = *first;
       for (;;)
@@ -92,8 +91,6 @@ std::vector<PolycubeEdgeCurve> PolycubeEdgeCurves(const TriangleMesh& mesh, cons
           step = labelSpace[t] * step;
         }
         curve.Length += step[curve.Axis];
-        curve.Vertices.push_back(next);
-        curve.ArcLength.push_back(curve.ArcLength.back() + step.norm());
         previous = next;
         if (corner[next])
         {
@@ -116,6 +113,7 @@ std::vector<PolycubeEdgeCurve> PolycubeEdgeCurves(const TriangleMesh& mesh, cons
       }
       if (corner[previous] && previous != v)
       {
+        curve.End = previous;
         curves.push_back(curve);
       }
     }

@@ -38,8 +38,7 @@ struct PolycubeSurface
 /// A polycube edge: a curve of chart boundary between two corners, running along Axis on the polycube.
 struct PolycubeEdgeCurve
 {
-  std::vector<int> Vertices;     ///< from one corner to the other
-  std::vector<double> ArcLength; ///< of the input surface, from the first vertex, per vertex
+  int Start = -1, End = -1; ///< its corners
   int Axis = -1;
   double Length = 0.0; ///< signed length of the curve's label-space edges along Axis, first to last vertex
 };

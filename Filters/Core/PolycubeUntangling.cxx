@@ -262,6 +262,20 @@ double SignedPolycubeArea(const TriangleMesh& mesh, const std::vector<int>& labe
 
 namespace
 {
+// Per vertex, bit d set when a ±d chart fixes its d-coordinate.
+std::vector<int> FixedAxes(const TriangleMesh& mesh, const std::vector<int>& labels)
+{
+  std::vector<int> fixed(mesh.NumberOfPoints(), 0);
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    for (int v : mesh.Triangles[t])
+    {
+      fixed[v] |= 1 << (labels[t] / 2);
+    }
+  }
+  return fixed;
+}
+
 int CountFlipped(const TriangleMesh& mesh, const std::vector<int>& labels, const std::vector<Vec3>& x, double threshold)
 {
   int n = 0;
@@ -276,18 +290,10 @@ int CountFlipped(const TriangleMesh& mesh, const std::vector<int>& labels, const
 int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, const std::vector<int>& labels,
   double flipThreshold, int maxSweeps, std::vector<Vec3>& x)
 {
-  const int np = mesh.NumberOfPoints();
   const int nt = mesh.NumberOfTriangles();
   const CompressedRows& vertexTriangles = topology.GetVertexTriangles();
   const CompressedRows& neighbours = topology.GetVertexNeighbors();
-  std::vector<int> fixedAxes(np, 0); // bit d set: a ±d chart fixes the vertex's d-coordinate
-  for (int t = 0; t < nt; ++t)
-  {
-    for (int v : mesh.Triangles[t])
-    {
-      fixedAxes[v] |= 1 << (labels[t] / 2);
-    }
-  }
+  const std::vector<int> fixedAxes = FixedAxes(mesh, labels);
   const double tolerance = 1e-12 * std::max(BoundingBoxDiagonal(x), 1e-300);
   auto flipped = [&](int t) { return SignedPolycubeArea(mesh, labels, x, t) <= flipThreshold; };
   auto countFlipped = [&]() { return CountFlipped(mesh, labels, x, flipThreshold); };
@@ -430,6 +436,7 @@ int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, cons
   auto countFlipped = [&]() { return CountFlipped(mesh, labels, x, flipThreshold); };
   std::vector<int> chart;
   const int charts = LabelComponents(TriangleGraph(mesh, topology), labels, chart);
+  const std::vector<int> fixedAxes = FixedAxes(mesh, labels);
   int remaining = countFlipped();
   for (int round = 0; round < PatchRounds && remaining > 0; ++round)
   {
@@ -485,16 +492,14 @@ int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, cons
             continue;
           }
           bool inside = true;
-          int fixedAxes = 0;
           for (const int* u = vertexTriangles.RowBegin(v); u != vertexTriangles.RowEnd(v); ++u)
           {
             inside = inside && depth[*u] >= 0;
-            fixedAxes |= 1 << (labels[*u] / 2);
           }
           for (int axis = 0; axis < 3; ++axis)
           {
             unknown[v][axis] = -1;
-            if (inside && !(fixedAxes & (1 << axis)))
+            if (inside && !(fixedAxes[v] & (1 << axis)))
             {
               unknown[v][axis] = static_cast<int>(unknowns.size());
               unknowns.emplace_back(v, axis);
