@@ -21,6 +21,47 @@ constexpr double MaxPatchFlippedFraction = 0.02;
 constexpr int LengthRounds = 3;
 constexpr int MaxRelabelFlipped = 120;
 constexpr int MaxRelabelTrials = 16;
+// How far around a relabelled region the polycube surface is solved again (vertex rings).
+constexpr int RelabelRings = 4;
+
+// Holds the polycube surface `x` except within `rings` vertex rings of the triangles whose label changed.
+DeformationAnchor AnchorAwayFrom(const TriangleMesh& mesh, const MeshTopology& topology,
+  const std::vector<int>& before, const std::vector<int>& after, const std::vector<Vec3>& x, int rings)
+{
+  DeformationAnchor anchor;
+  anchor.Coordinates = &x;
+  anchor.Free.assign(mesh.NumberOfPoints(), 0);
+  std::vector<int> frontier;
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    for (int v : mesh.Triangles[t])
+    {
+      if (before[t] != after[t] && !anchor.Free[v])
+      {
+        anchor.Free[v] = 1;
+        frontier.push_back(v);
+      }
+    }
+  }
+  const CompressedRows& neighbours = topology.GetVertexNeighbors();
+  for (int ring = 0; ring < rings; ++ring)
+  {
+    std::vector<int> next;
+    for (int v : frontier)
+    {
+      for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
+      {
+        if (!anchor.Free[*w])
+        {
+          anchor.Free[*w] = 1;
+          next.push_back(*w);
+        }
+      }
+    }
+    frontier.swap(next);
+  }
+  return anchor;
+}
 
 // Rows of `rings` restricted to one pre-segment and renumbered within it.
 CompressedRows RestrictRings(const CompressedRows& rings, const std::vector<int>& members, const std::vector<int>& local)
@@ -251,7 +292,15 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
         {
           continue;
         }
-        PolycubeSurface candidate = DeformToPolycube(mesh, topology, labels, labelSpace);
+        // Only around the region: elsewhere the surface is already unfolded, and solving it again would only
+        // fold there what the patch stage unfolded before.
+        const DeformationAnchor anchor =
+          AnchorAwayFrom(mesh, topology, result.Labels, labels, surface.Coordinates, RelabelRings);
+        PolycubeSurface candidate = DeformToPolycube(mesh, topology, labels, labelSpace, {}, &anchor);
+        if (!candidate.Solved)
+        {
+          candidate = DeformToPolycube(mesh, topology, labels, labelSpace);
+        }
         untangle(labels, candidate);
         if (candidate.FlippedTriangles < surface.FlippedTriangles)
         {

@@ -123,7 +123,7 @@ std::vector<PolycubeEdgeCurve> PolycubeEdgeCurves(const TriangleMesh& mesh, cons
 
 PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& topology,
   const std::vector<int>& labels, const std::vector<Eigen::Matrix3d>& labelSpace,
-  const std::vector<EdgeLengthTarget>& targets)
+  const std::vector<EdgeLengthTarget>& targets, const DeformationAnchor* anchor)
 {
   const int np = mesh.NumberOfPoints();
   const int nt = mesh.NumberOfTriangles();
@@ -131,6 +131,8 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
   result.Coordinates.assign(np, { 0.0, 0.0, 0.0 });
   auto rotation = [&](int t) { return labelSpace.empty() ? Eigen::Matrix3d::Identity() : labelSpace[t]; };
   result.Solved = true;
+  const bool anchored = anchor && anchor->Coordinates &&
+    std::find(anchor->Free.begin(), anchor->Free.end(), 0) != anchor->Free.end();
 
   // Every edge equation scaled by 1 / |e|², so that each edge asks to keep its relative shape whatever its size.
   auto weight = [&](int i, int j) {
@@ -141,18 +143,23 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
     }
     return 1.0 / std::max(l2, 1e-300);
   };
-  // Vertex 0 is pinned with a tiny fraction of the typical edge weight: it only fixes the translation.
+  auto edge = [&](int i, int j) {
+    return Eigen::Vector3d(mesh.Points[j][0] - mesh.Points[i][0], mesh.Points[j][1] - mesh.Points[i][1],
+      mesh.Points[j][2] - mesh.Points[i][2]);
+  };
+  // Without an anchor, vertex 0 is pinned with a tiny fraction of the typical edge weight: it only fixes the
+  // translation.
   double pin = 0.0;
-  for (int t = 0; t < nt; ++t)
+  for (int t = 0; t < nt && !anchored; ++t)
   {
     pin += weight(mesh.Triangles[t][0], mesh.Triangles[t][1]);
   }
   pin *= 1e-6 / std::max(nt, 1);
-  // Per axis: one unknown per chart plane (union-find over the vertices of ±d triangles) or free vertex, and
-  // the factorized normal equations of the edge fit.
-  std::vector<int> unknown[3];
-  int count[3] = { 0, 0, 0 };
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver[3];
+  const Eigen::Vector3d p0(mesh.Points[0][0], mesh.Points[0][1], mesh.Points[0][2]);
+  const Eigen::Vector3d pinned = rotation(topology.GetVertexTriangles().RowBegin(0)[0]) * p0;
+
+  // Per axis: one unknown per chart plane (union-find over the vertices of ±d triangles) or free vertex, unless
+  // the anchor holds it; then the normal equations of the edge fit, the anchored values moved to the right.
   for (int d = 0; d < 3; ++d)
   {
     UnionFind planes(np);
@@ -165,67 +172,74 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
         planes.Join(tri[0], tri[2]);
       }
     }
-    unknown[d].assign(np, -1);
-    std::vector<int> ofRoot(np, -1);
+    constexpr int Unset = -1, Held = -2;
+    std::vector<int> ofRoot(np, Unset);
+    std::vector<double> heldValue(np, 0.0);
+    if (anchored)
+    {
+      const double tolerance = 1e-9 * std::max(BoundingBoxDiagonal(*anchor->Coordinates), 1e-300);
+      for (int v = 0; v < np; ++v)
+      {
+        if (anchor->Free[v])
+        {
+          continue;
+        }
+        const int root = planes.Find(v);
+        const double value = (*anchor->Coordinates)[v][d];
+        if (ofRoot[root] == Held && std::abs(heldValue[root] - value) > tolerance)
+        {
+          result.Solved = false; // two anchored planes merged into one chart
+          return result;
+        }
+        ofRoot[root] = Held;
+        heldValue[root] = value;
+      }
+    }
+    int count = 0;
+    std::vector<int> unknown(np);
     for (int v = 0; v < np; ++v)
     {
       const int root = planes.Find(v);
-      if (ofRoot[root] < 0)
+      if (ofRoot[root] == Unset)
       {
-        ofRoot[root] = count[d]++;
+        ofRoot[root] = count++;
       }
-      unknown[d][v] = ofRoot[root];
+      unknown[v] = ofRoot[root];
     }
+    auto value = [&](int v) { return heldValue[planes.Find(v)]; };
     std::vector<Eigen::Triplet<double>> triplets;
-    for (int t = 0; t < nt; ++t)
-    {
-      const Triangle& tri = mesh.Triangles[t];
-      for (int k = 0; k < 3; ++k)
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(count);
+    // One equation x_b − x_a = target, weighted.
+    auto equation = [&](int i, int j, double w, double target) {
+      const int a = unknown[i], b = unknown[j];
+      if (a == b || (a < 0 && b < 0))
       {
-        const int a = unknown[d][tri[k]], b = unknown[d][tri[(k + 1) % 3]];
-        if (a != b)
-        {
-          const double w = weight(tri[k], tri[(k + 1) % 3]);
-          triplets.emplace_back(a, a, w);
-          triplets.emplace_back(b, b, w);
-          triplets.emplace_back(a, b, -w);
-          triplets.emplace_back(b, a, -w);
-        }
+        return;
       }
-    }
-    triplets.emplace_back(unknown[d][0], unknown[d][0], pin);
-    for (const EdgeLengthTarget& target : targets)
-    {
-      const int a = unknown[d][target.Start], b = unknown[d][target.End];
-      if (target.Axis == d && a != b && target.Length != 0.0)
+      if (a >= 0)
       {
-        const double w = StiffFactor / (target.Length * target.Length);
         triplets.emplace_back(a, a, w);
+        rhs[a] -= w * target;
+      }
+      if (b >= 0)
+      {
         triplets.emplace_back(b, b, w);
+        rhs[b] += w * target;
+      }
+      if (a >= 0 && b >= 0)
+      {
         triplets.emplace_back(a, b, -w);
         triplets.emplace_back(b, a, -w);
       }
-    }
-    Eigen::SparseMatrix<double> system(count[d], count[d]);
-    system.setFromTriplets(triplets.begin(), triplets.end());
-    solver[d].compute(system);
-    if (solver[d].info() != Eigen::Success)
-    {
-      result.Solved = false;
-      return result;
-    }
-  }
-
-  // Target edge vectors: the label-space edges L_T e.
-  auto edge = [&](int i, int j) {
-    return Eigen::Vector3d(mesh.Points[j][0] - mesh.Points[i][0], mesh.Points[j][1] - mesh.Points[i][1],
-      mesh.Points[j][2] - mesh.Points[i][2]);
-  };
-  const Eigen::Vector3d p0(mesh.Points[0][0], mesh.Points[0][1], mesh.Points[0][2]);
-  const Eigen::Vector3d pinned = rotation(topology.GetVertexTriangles().RowBegin(0)[0]) * p0;
-  for (int d = 0; d < 3; ++d)
-  {
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(count[d]);
+      else if (a >= 0)
+      {
+        rhs[a] += w * value(j);
+      }
+      else
+      {
+        rhs[b] += w * value(i);
+      }
+    };
     for (int t = 0; t < nt; ++t)
     {
       const Triangle& tri = mesh.Triangles[t];
@@ -233,30 +247,38 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
       for (int k = 0; k < 3; ++k)
       {
         const int i = tri[k], j = tri[(k + 1) % 3];
-        const int a = unknown[d][i], b = unknown[d][j];
-        if (a != b)
-        {
-          const double target = weight(i, j) * (r * edge(i, j))[d];
-          rhs[a] -= target;
-          rhs[b] += target;
-        }
+        const double w = weight(i, j);
+        equation(i, j, w, (r * edge(i, j))[d]);
       }
     }
-    rhs[unknown[d][0]] += pin * pinned[d];
+    if (!anchored)
+    {
+      triplets.emplace_back(unknown[0], unknown[0], pin);
+      rhs[unknown[0]] += pin * pinned[d];
+    }
     for (const EdgeLengthTarget& target : targets)
     {
-      const int a = unknown[d][target.Start], b = unknown[d][target.End];
-      if (target.Axis == d && a != b && target.Length != 0.0)
+      if (target.Axis == d && target.Length != 0.0)
       {
-        const double w = StiffFactor / (target.Length * target.Length);
-        rhs[a] -= w * target.Length;
-        rhs[b] += w * target.Length;
+        equation(target.Start, target.End, StiffFactor / (target.Length * target.Length), target.Length);
       }
     }
-    const Eigen::VectorXd x = solver[d].solve(rhs);
+    Eigen::VectorXd x;
+    if (count > 0)
+    {
+      Eigen::SparseMatrix<double> system(count, count);
+      system.setFromTriplets(triplets.begin(), triplets.end());
+      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
+      if (solver.info() != Eigen::Success)
+      {
+        result.Solved = false;
+        return result;
+      }
+      x = solver.solve(rhs);
+    }
     for (int v = 0; v < np; ++v)
     {
-      result.Coordinates[v][d] = x[unknown[d][v]];
+      result.Coordinates[v][d] = unknown[v] >= 0 ? x[unknown[v]] : value(v);
     }
   }
 

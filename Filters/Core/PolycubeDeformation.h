@@ -54,13 +54,22 @@ struct EdgeLengthTarget
   double Length = 0.0;
 };
 
+/// A deformation that only re-solves a region: the vertices with Free[v] == 0 keep Coordinates[v].
+struct DeformationAnchor
+{
+  const std::vector<Vec3>* Coordinates = nullptr; ///< a polycube surface of the same mesh
+  std::vector<char> Free;                         ///< per vertex
+};
+
 /**
  * @param labelSpace rotation of each triangle into label space (empty: identity everywhere).
  * @param targets stiff lengths for some polycube edges (the fit alone can shrink a short edge to nothing).
+ * @param anchor when given, only the free vertices move. Precondition: on each axis, the anchored vertices of
+ *   one chart plane share their coordinate on the anchor; otherwise the result is not Solved.
  */
 PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& topology,
   const std::vector<int>& labels, const std::vector<Eigen::Matrix3d>& labelSpace,
-  const std::vector<EdgeLengthTarget>& targets = {});
+  const std::vector<EdgeLengthTarget>& targets = {}, const DeformationAnchor* anchor = nullptr);
 
 } // namespace polycubehex
 

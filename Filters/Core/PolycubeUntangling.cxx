@@ -36,6 +36,7 @@ struct Constraint
 constexpr int PatchRounds = 2;
 constexpr int PatchRings = 5;
 constexpr int EpsilonStages = 50;
+constexpr int StallStages = 20;
 
 // Exact optimum of max r subject to the constraints, by enumerating the vertices of the feasible set (every
 // choice of m + 1 tight constraints). A star has about a dozen triangles, so that is at most a few hundred
@@ -115,8 +116,10 @@ struct PatchProblem
   std::vector<double> Sign;
   double Epsilon = 1.0;
 
-  double Energy(const Eigen::VectorXd& z, Eigen::VectorXd* gradient, double* minimumDeterminant) const
+  double Energy(
+    const Eigen::VectorXd& z, Eigen::VectorXd* gradient, double* minimumDeterminant, int* inverted = nullptr) const
   {
+    int count = 0;
     double energy = 0.0;
     if (gradient)
     {
@@ -138,6 +141,7 @@ struct PatchProblem
       const Eigen::Matrix2d j = edges * this->Inverse[i];
       const double d = j.determinant();
       worst = std::min(worst, d);
+      count += d <= 0.0 ? 1 : 0;
       const double root = std::sqrt(this->Epsilon * this->Epsilon + d * d);
       const double chi = 0.5 * (d + root);
       const double chiPrime = 0.5 * (1.0 + d / root);
@@ -169,6 +173,10 @@ struct PatchProblem
     if (minimumDeterminant)
     {
       *minimumDeterminant = worst;
+    }
+    if (inverted)
+    {
+      *inverted = count;
     }
     return energy;
   }
@@ -438,6 +446,9 @@ int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, cons
   const int charts = LabelComponents(TriangleGraph(mesh, topology), labels, chart);
   const std::vector<int> fixedAxes = FixedAxes(mesh, labels);
   int remaining = countFlipped();
+  // A patch laid out in vain is not tried again on the same triangles and coordinates: the result would be the
+  // same.
+  std::vector<std::vector<double>> rejected(charts);
   for (int round = 0; round < PatchRounds && remaining > 0; ++round)
   {
     bool improved = false;
@@ -480,6 +491,18 @@ int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, cons
         frontier.swap(next);
       }
       std::sort(patch.begin(), patch.end());
+      std::vector<double> signature(patch.begin(), patch.end());
+      for (int t : patch)
+      {
+        for (int v : mesh.Triangles[t])
+        {
+          signature.insert(signature.end(), x[v].begin(), x[v].end());
+        }
+      }
+      if (signature == rejected[c])
+      {
+        continue;
+      }
       // Unknowns: the free axes (those no chart fixes) of the vertices all of whose triangles are in the patch.
       std::vector<std::array<int, 3>> unknown(mesh.NumberOfPoints(), { -2, -2, -2 });
       std::vector<std::pair<int, int>> unknowns; // (vertex, axis)
@@ -578,11 +601,20 @@ int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, cons
       double minimum = 0.0;
       double energy = problem.Energy(z, nullptr, &minimum);
       problem.Epsilon = std::max(1e-3, 2.0 * std::abs(minimum));
-      for (int stage = 0; stage < EpsilonStages && minimum <= 0.0; ++stage)
+      // Stages go on while they lower the number of inverted triangles now and then; a patch whose outline
+      // admits no unfolded layout would otherwise spend all of them.
+      int fewestInverted = std::numeric_limits<int>::max(), lastGain = 0;
+      for (int stage = 0; stage < EpsilonStages && minimum <= 0.0 && stage - lastGain <= StallStages; ++stage)
       {
         MinimizeLBFGS(problem, z, 100);
         const double before = energy;
-        energy = problem.Energy(z, nullptr, &minimum);
+        int inverted = 0;
+        energy = problem.Energy(z, nullptr, &minimum, &inverted);
+        if (inverted < fewestInverted)
+        {
+          fewestInverted = inverted;
+          lastGain = stage;
+        }
         const double sigma = std::max(1.0 - energy / before, 0.1);
         const double mu = (1.0 - sigma) * 0.5 * (minimum + std::sqrt(problem.Epsilon * problem.Epsilon + minimum * minimum));
         problem.Epsilon = minimum < mu ? 2.0 * std::sqrt(mu * (mu - minimum)) : 1e-10;
@@ -602,6 +634,7 @@ int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, cons
       else
       {
         x = previous;
+        rejected[c] = std::move(signature);
       }
     }
     if (!improved)
