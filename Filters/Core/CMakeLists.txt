@@ -6,6 +6,7 @@ add_library(PolycubeHexCore STATIC
   HexMesh.cxx
   HexMesher.cxx
   HexSmoothing.cxx
+  HexUntangling.cxx
   KMedoids.cxx
   LabelSpace.cxx
   MeanCurvatureSkeleton.cxx

@@ -28,17 +28,29 @@ Eigen::Vector3d V(const Vec3& p)
 
 namespace
 {
-void CornerJacobians(const std::array<Vec3, 8>& corners, double values[8])
+double NormalizedDeterminant(const Eigen::Vector3d& e1, const Eigen::Vector3d& e2, const Eigen::Vector3d& e3)
 {
+  const double lengths = e1.norm() * e2.norm() * e3.norm();
+  return lengths > 0.0 ? e1.dot(e2.cross(e3)) / lengths : -1.0;
+}
+
+void CornerJacobians(const std::array<Vec3, 8>& corners, double values[HexJacobianSamples])
+{
+  Eigen::Vector3d p[8];
   for (int c = 0; c < 8; ++c)
   {
-    const Eigen::Vector3d p = V(corners[c]);
-    const Eigen::Vector3d e1 = V(corners[CornerEdges[c][0]]) - p;
-    const Eigen::Vector3d e2 = V(corners[CornerEdges[c][1]]) - p;
-    const Eigen::Vector3d e3 = V(corners[CornerEdges[c][2]]) - p;
-    const double lengths = e1.norm() * e2.norm() * e3.norm();
-    values[c] = lengths > 0.0 ? e1.dot(e2.cross(e3)) / lengths : -1.0;
+    p[c] = V(corners[c]);
   }
+  for (int c = 0; c < 8; ++c)
+  {
+    values[c] =
+      NormalizedDeterminant(p[CornerEdges[c][0]] - p[c], p[CornerEdges[c][1]] - p[c], p[CornerEdges[c][2]] - p[c]);
+  }
+  // Verdict also samples the centre, along the hex's principal axes: a hex can fold there with every corner
+  // positive.
+  values[8] = NormalizedDeterminant((p[1] - p[0]) + (p[2] - p[3]) + (p[5] - p[4]) + (p[6] - p[7]),
+    (p[3] - p[0]) + (p[2] - p[1]) + (p[7] - p[4]) + (p[6] - p[5]),
+    (p[4] - p[0]) + (p[5] - p[1]) + (p[6] - p[2]) + (p[7] - p[3]));
 }
 
 std::array<Vec3, 8> Corners(const HexMesh& mesh, int hex)
@@ -54,12 +66,12 @@ std::array<Vec3, 8> Corners(const HexMesh& mesh, int hex)
 
 double HexScaledJacobian(const std::array<Vec3, 8>& corners)
 {
-  double values[8];
+  double values[HexJacobianSamples];
   CornerJacobians(corners, values);
-  return *std::min_element(values, values + 8);
+  return *std::min_element(values, values + HexJacobianSamples);
 }
 
-void HexCornerJacobians(const HexMesh& mesh, int hex, double values[8])
+void HexCornerJacobians(const HexMesh& mesh, int hex, double values[HexJacobianSamples])
 {
   CornerJacobians(Corners(mesh, hex), values);
 }

@@ -3,8 +3,9 @@
  * @brief Plain-array all-hex mesh: points, hexahedra in VTK_HEXAHEDRON order, boundary quads, scaled Jacobian.
  *
  * Vertex order (VTK's): 0..3 the bottom face, counter-clockwise seen from the top, 4..7 the top face, 4 above 0.
- * The scaled Jacobian here is the corner form of ALGORITHMS.md §4 (the minimum over the 8 corners of
- * det[e1 e2 e3] / (|e1| |e2| |e3|)), what the smoothing guards; the reported quality is VTK's vtkMeshQuality.
+ * The scaled Jacobian here is Verdict's (vtkMeshQuality's HexScaledJacobian): the minimum of
+ * det[e1 e2 e3] / (|e1| |e2| |e3|) over the 8 corners (ALGORITHMS.md §4) and over the centre, where the e_i are
+ * the hex's principal axes; it is what the smoothing guards, the reported figure being vtkMeshQuality's own.
  */
 #ifndef PolycubeHex_HexMesh_h
 #define PolycubeHex_HexMesh_h
@@ -29,12 +30,15 @@ struct HexMesh
   int NumberOfHexes() const { return static_cast<int>(this->Hexes.size()); }
 };
 
-/// Scaled Jacobian of one hex from its 8 corner positions (1 for a cube, ≤ 0 when inverted at a corner).
+/// Where the scaled Jacobian is sampled: the 8 corners, then the centre.
+constexpr int HexJacobianSamples = 9;
+
+/// Scaled Jacobian of one hex from its 8 corner positions (1 for a cube, ≤ 0 when inverted somewhere).
 double HexScaledJacobian(const std::array<Vec3, 8>& corners);
 double HexScaledJacobian(const HexMesh& mesh, int hex);
 
-/// The scaled Jacobian at each of the 8 corners (HexScaledJacobian is their minimum).
-void HexCornerJacobians(const HexMesh& mesh, int hex, double corners[8]);
+/// The scaled Jacobian at each sample: the 8 corners, then the centre (HexScaledJacobian is their minimum).
+void HexCornerJacobians(const HexMesh& mesh, int hex, double values[HexJacobianSamples]);
 
 /// Signed volume of one hex (the mean of its corner tetrahedra; positive for a well-oriented hex).
 double HexVolume(const HexMesh& mesh, int hex);

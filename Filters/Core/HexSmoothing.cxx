@@ -1,6 +1,7 @@
 #include "HexSmoothing.h"
 
 #include "Curvature.h"
+#include "HexUntangling.h"
 #include "SurfaceProjection.h"
 
 #include <algorithm>
@@ -153,104 +154,120 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
     ReportProgress(progress, double(sweep + 1) / total);
   }
 
-  // Two passes, each first unlocking the crease vertices around the hexes still inverted (validity first); the
-  // second only if some still are.
-  for (int pass = 0; pass < 2; ++pass)
-  {
-  bool inverted = false;
-  for (int h = 0; h < mesh.NumberOfHexes(); ++h)
-  {
-    if (HexScaledJacobian(mesh, h) <= 0.0)
+  // Climbs the soft minimum at the vertices of the hexes below the quality threshold.
+  auto optimize = [&]() {
+    for (int iteration = 0; iteration < parameters.OptimizationIterations; ++iteration)
     {
-      inverted = true;
-      for (int v : mesh.Hexes[h])
+      std::vector<int> active;
+      for (int h = 0; h < mesh.NumberOfHexes(); ++h)
       {
-        for (const int* around = hexes.RowBegin(v); around != hexes.RowEnd(v); ++around)
+        const double quality = HexScaledJacobian(mesh, h);
+        if (quality < parameters.QualityThreshold)
         {
-          for (int w : mesh.Hexes[*around])
+          active.insert(active.end(), mesh.Hexes[h].begin(), mesh.Hexes[h].end());
+        }
+      }
+      std::sort(active.begin(), active.end());
+      active.erase(std::unique(active.begin(), active.end()), active.end());
+      int moved = 0;
+      for (int v : active)
+      {
+        if (!movable(v))
+        {
+          continue;
+        }
+        double size = 0.0;
+        for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
+        {
+          double l2 = 0.0;
+          for (int c = 0; c < 3; ++c)
           {
-            unlocked[w] = 1; // the hexes around it too: room to move
+            l2 += (mesh.Points[*w][c] - mesh.Points[v][c]) * (mesh.Points[*w][c] - mesh.Points[v][c]);
+          }
+          size += std::sqrt(l2) / neighbours.RowSize(v);
+        }
+        // Climb a soft minimum of the hexes around v (the plain minimum has no useful gradient where two hexes
+        // tie); a step is kept when it raises the soft minimum without lowering the true one.
+        const double before = worstAround(v), softBefore = softAround(v);
+        const double h = 1e-4 * size;
+        Vec3 gradient{ 0.0, 0.0, 0.0 };
+        const Vec3 p = mesh.Points[v];
+        for (int c = 0; c < 3; ++c)
+        {
+          mesh.Points[v][c] = p[c] + h;
+          const double plus = softAround(v);
+          mesh.Points[v][c] = p[c] - h;
+          const double minus = softAround(v);
+          mesh.Points[v][c] = p[c];
+          gradient[c] = (plus - minus) / (2.0 * h);
+        }
+        const double norm = std::sqrt(gradient[0] * gradient[0] + gradient[1] * gradient[1] + gradient[2] * gradient[2]);
+        if (!(norm > 0.0))
+        {
+          continue;
+        }
+        const SurfacePoint surfaceBefore = map.Surface[v];
+        for (double step = 0.2 * size; step > 1e-3 * size; step *= 0.5)
+        {
+          const Vec3 q{ p[0] + step * gradient[0] / norm, p[1] + step * gradient[1] / norm,
+            p[2] + step * gradient[2] / norm };
+          place(v, q);
+          if (worstAround(v) >= before && softAround(v) > softBefore)
+          {
+            ++kept;
+            ++moved;
+            break;
+          }
+          mesh.Points[v] = p;
+          map.Surface[v] = surfaceBefore;
+        }
+      }
+      ReportProgress(progress, double(parameters.SmoothingIterations + iteration + 1) / total);
+      if (moved == 0)
+      {
+        break;
+      }
+    }
+  };
+  auto unlockAroundInverted = [&]() {
+    bool inverted = false;
+    for (int h = 0; h < mesh.NumberOfHexes(); ++h)
+    {
+      if (HexScaledJacobian(mesh, h) <= 0.0)
+      {
+        inverted = true;
+        for (int v : mesh.Hexes[h])
+        {
+          for (const int* around = hexes.RowBegin(v); around != hexes.RowEnd(v); ++around)
+          {
+            for (int w : mesh.Hexes[*around])
+            {
+              unlocked[w] = 1; // the hexes around it too: room to move
+            }
           }
         }
       }
     }
-  }
-  if (!inverted && pass == 1)
+    return inverted;
+  };
+  // Two passes, each first unlocking the crease vertices around the hexes still inverted (validity first); the
+  // second only if some still are. A fold that single moves cannot undo is then untangled as a whole
+  // (HexUntangling.h), boundary fixed, and the optimization climbs once more.
+  unlockAroundInverted();
+  optimize();
+  if (unlockAroundInverted())
   {
-    break;
+    optimize();
   }
-  for (int iteration = 0; iteration < parameters.OptimizationIterations; ++iteration)
+  if (unlockAroundInverted())
   {
-    std::vector<int> active;
-    for (int h = 0; h < mesh.NumberOfHexes(); ++h)
+    std::vector<char> fixed(np, 0);
+    for (int v = 0; v < np; ++v)
     {
-      const double quality = HexScaledJacobian(mesh, h);
-      if (quality < parameters.QualityThreshold)
-      {
-        active.insert(active.end(), mesh.Hexes[h].begin(), mesh.Hexes[h].end());
-      }
+      fixed[v] = map.OnBoundary[v] ? 1 : 0;
     }
-    std::sort(active.begin(), active.end());
-    active.erase(std::unique(active.begin(), active.end()), active.end());
-    int moved = 0;
-    for (int v : active)
-    {
-      if (!movable(v))
-      {
-        continue;
-      }
-      double size = 0.0;
-      for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
-      {
-        double l2 = 0.0;
-        for (int c = 0; c < 3; ++c)
-        {
-          l2 += (mesh.Points[*w][c] - mesh.Points[v][c]) * (mesh.Points[*w][c] - mesh.Points[v][c]);
-        }
-        size += std::sqrt(l2) / neighbours.RowSize(v);
-      }
-      // Climb a soft minimum of the hexes around v (the plain minimum has no useful gradient where two hexes
-      // tie); a step is kept when it raises the soft minimum without lowering the true one.
-      const double before = worstAround(v), softBefore = softAround(v);
-      const double h = 1e-4 * size;
-      Vec3 gradient{ 0.0, 0.0, 0.0 };
-      const Vec3 p = mesh.Points[v];
-      for (int c = 0; c < 3; ++c)
-      {
-        mesh.Points[v][c] = p[c] + h;
-        const double plus = softAround(v);
-        mesh.Points[v][c] = p[c] - h;
-        const double minus = softAround(v);
-        mesh.Points[v][c] = p[c];
-        gradient[c] = (plus - minus) / (2.0 * h);
-      }
-      const double norm = std::sqrt(gradient[0] * gradient[0] + gradient[1] * gradient[1] + gradient[2] * gradient[2]);
-      if (!(norm > 0.0))
-      {
-        continue;
-      }
-      const SurfacePoint surfaceBefore = map.Surface[v];
-      for (double step = 0.2 * size; step > 1e-3 * size; step *= 0.5)
-      {
-        const Vec3 q{ p[0] + step * gradient[0] / norm, p[1] + step * gradient[1] / norm,
-          p[2] + step * gradient[2] / norm };
-        place(v, q);
-        if (worstAround(v) >= before && softAround(v) > softBefore)
-        {
-          ++kept;
-          ++moved;
-          break;
-        }
-        mesh.Points[v] = p;
-        map.Surface[v] = surfaceBefore;
-      }
-    }
-    ReportProgress(progress, double(parameters.SmoothingIterations + iteration + 1) / total);
-    if (moved == 0)
-    {
-      break;
-    }
-  }
+    UntangleHexes(mesh, fixed);
+    optimize();
   }
   ReportProgress(progress, 1.0);
   return kept;

@@ -1,5 +1,6 @@
 #include "PolycubeUntangling.h"
 
+#include "LBFGS.h"
 #include "PolycubeLabeling.h"
 #include "SegmentConnectivity.h"
 
@@ -116,8 +117,8 @@ struct PatchProblem
   std::vector<double> Sign;
   double Epsilon = 1.0;
 
-  double Energy(
-    const Eigen::VectorXd& z, Eigen::VectorXd* gradient, double* minimumDeterminant, int* inverted = nullptr) const
+  double Energy(const Eigen::VectorXd& z, Eigen::VectorXd* gradient, double* minimumDeterminant = nullptr,
+    int* inverted = nullptr) const
   {
     int count = 0;
     double energy = 0.0;
@@ -182,80 +183,6 @@ struct PatchProblem
   }
 };
 
-// L-BFGS (two-loop recursion, memory 8) with a backtracking Armijo line search.
-void MinimizeLBFGS(const PatchProblem& problem, Eigen::VectorXd& z, int iterations)
-{
-  constexpr int memory = 8;
-  std::vector<Eigen::VectorXd> s, y;
-  std::vector<double> rho;
-  Eigen::VectorXd gradient;
-  double energy = problem.Energy(z, &gradient, nullptr);
-  for (int iteration = 0; iteration < iterations; ++iteration)
-  {
-    Eigen::VectorXd q = gradient;
-    std::vector<double> alpha(s.size());
-    for (int k = static_cast<int>(s.size()) - 1; k >= 0; --k)
-    {
-      alpha[k] = rho[k] * s[k].dot(q);
-      q -= alpha[k] * y[k];
-    }
-    if (!s.empty())
-    {
-      q *= s.back().dot(y.back()) / y.back().squaredNorm();
-    }
-    for (size_t k = 0; k < s.size(); ++k)
-    {
-      q += s[k] * (alpha[k] - rho[k] * y[k].dot(q));
-    }
-    Eigen::VectorXd direction = -q;
-    if (direction.dot(gradient) >= 0.0)
-    {
-      direction = -gradient;
-      s.clear();
-      y.clear();
-      rho.clear();
-    }
-    double step = 1.0;
-    Eigen::VectorXd next, nextGradient;
-    double nextEnergy = energy;
-    bool accepted = false;
-    for (int trial = 0; trial < 40; ++trial, step *= 0.5)
-    {
-      next = z + step * direction;
-      nextEnergy = problem.Energy(next, &nextGradient, nullptr);
-      if (std::isfinite(nextEnergy) && nextEnergy <= energy + 1e-4 * step * direction.dot(gradient))
-      {
-        accepted = true;
-        break;
-      }
-    }
-    if (!accepted)
-    {
-      return;
-    }
-    const Eigen::VectorXd ds = next - z, dy = nextGradient - gradient;
-    if (ds.dot(dy) > 1e-16)
-    {
-      s.push_back(ds);
-      y.push_back(dy);
-      rho.push_back(1.0 / ds.dot(dy));
-      if (static_cast<int>(s.size()) > memory)
-      {
-        s.erase(s.begin());
-        y.erase(y.begin());
-        rho.erase(rho.begin());
-      }
-    }
-    const double change = energy - nextEnergy;
-    z = next;
-    gradient = nextGradient;
-    energy = nextEnergy;
-    if (change <= 1e-12 * std::abs(energy))
-    {
-      return;
-    }
-  }
-}
 int CountFlipped(const TriangleMesh& mesh, const std::vector<int>& labels, const std::vector<Vec3>& x, double threshold);
 } // namespace
 

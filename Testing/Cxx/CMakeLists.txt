@@ -46,3 +46,5 @@ set_tests_properties(Filters.TestPolycubeHexMesherImage PROPERTIES LABELS render
 polycubehex_filter_test(TestGHBECVTPolycubeImage
   ARGS "${data_dir}" -V "${baseline_dir}/TestGHBECVTPolycubeImage.png" -T "${temporary_dir}")
 set_tests_properties(Filters.TestGHBECVTPolycubeImage PROPERTIES LABELS rendering)
+polycubehex_filter_test(TestHexScaledJacobian)
+target_link_libraries(TestHexScaledJacobian PRIVATE PolycubeHexCore)

@@ -1,5 +1,6 @@
 // vtkGHBECVTPolycube on the real surfaces of ../shared/data with its defaults and no hand edits: for each model
-// charts, corners, validity, flipped triangles and seconds; valid on at least 4 of the 6 models, each valid one
+// charts, corners, validity, flipped triangles and seconds; valid on all 6 models (the issue asks for at least
+// 4; the bar is what is measured, so that a regression shows), each valid one
 // with no flipped triangle and every chart a polycube face (a valid labeling). Skipped when the folder is absent.
 #include "FilterTesting.h"
 #include "vtkGHBECVTPolycube.h"
@@ -56,7 +57,7 @@ int main(int argc, char* argv[])
   std::cout << valid << " of " << present << " models give a valid polycube\n";
   if (present == 6)
   {
-    CHECK(valid >= 4);
+    CHECK(valid == 6);
   }
   return testharness::Finish("TestGHBECVTPolycubeSharedData");
 }

@@ -1,0 +1,36 @@
+/**
+ * @file HexUntangling.h
+ * @brief Unfolds the inverted hexes of a mesh by moving the free vertices around them.
+ *
+ * The guarded smoothing (HexSmoothing.h) moves one vertex at a time and never lets the worst hex around it get
+ * worse, so it cannot leave a fold that needs several vertices to move together, or a neighbour to get worse
+ * for a while. Here the free vertices of a region of hex rings around the inverted hexes move together,
+ * minimizing the foldover-free energy of Garanzha et al. 2021 ("Foldover-free maps in 50 lines of code") in
+ * 3D: per Jacobian sample of every hex of the region (the 8 corners and the centre, where vtkMeshQuality's
+ * scaled Jacobian looks), with J the sample's three edge vectors over the hex's initial mean edge length,
+ * D = det J and χ(D) = (D + sqrt(ε² + D²)) / 2, the energy tr(JᵀJ) / χ(D)^(2/3) + (D² + 1) / χ(D), by L-BFGS
+ * while ε shrinks. The result is kept only when fewer hexes are inverted.
+ *
+ * Preconditions: hexes in VTK_HEXAHEDRON order (HexMesh.h); `fixed` has one entry per point.
+ */
+#ifndef PolycubeHex_HexUntangling_h
+#define PolycubeHex_HexUntangling_h
+
+#include "HexMesh.h"
+
+#include <vector>
+
+namespace polycubehex
+{
+
+/**
+ * @param fixed per point, non-zero for vertices that must not move (the boundary, when it must stay on the
+ *   input surface).
+ * @param rings how many rings of hexes (sharing a vertex) around the inverted ones form the region.
+ * @return the number of hexes left with a scaled Jacobian ≤ 0.
+ */
+int UntangleHexes(HexMesh& mesh, const std::vector<char>& fixed, int rings = 2);
+
+} // namespace polycubehex
+
+#endif
