@@ -10,7 +10,8 @@
  * and deform again, keeping the new labeling only if it is valid and flips fewer triangles. When at most 2% of
  * the triangles are still flipped: the patch untangling (PolycubeUntangling.h), stiff lengths for polycube edges
  * the fit shrank below a quarter of their label-space length, and trials relabelling the last (at most 120) folds
- * as a whole with each label around them, each kept only when it folds less. The polycube is
+ * as a whole with each label around them — the surface re-solved only within 4 vertex rings of the triangles
+ * whose label changed, the rest held where it was unfolded —, each kept only when it folds less. The polycube is
  * valid when the conditions hold and no deformed triangle is flipped; otherwise InvalidReasons says what failed.
  * With pre-segments, each segment is labelled by its own CVT (boundary term inside the segment only) and the
  * labels are joined before the repair.

@@ -40,7 +40,9 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
  * triangles, a patch of 5 vertex rings around them — in every chart it reaches, each vertex moving along the
  * axes that no chart fixes — is laid out again by the foldover-free map of Garanzha et al. 2021 (the map from
  * the input triangles, flattened, minimizing a regularized distortion while its ε shrinks, by L-BFGS), each
- * triangle in its own chart's plane, the patch's outline fixed; kept when the flipped triangles decrease.
+ * triangle in its own chart's plane, the patch's outline fixed; kept when the flipped triangles decrease. The ε
+ * stages stop after 20 without fewer inverted triangles (an outline may admit no unfolded layout), and a patch
+ * laid out in vain is not tried again on unchanged triangles and coordinates.
  * @return the number of flipped triangles left.
  */
 int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, const std::vector<int>& labels,
