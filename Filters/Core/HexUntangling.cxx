@@ -245,7 +245,6 @@ int UntangleHexes(HexMesh& mesh, const std::vector<char>& fixed, int rings)
       }
     }
   }
-  // The same ε schedule as the polycube patches (PolycubeUntangling.cxx), after Garanzha et al.
   double minimum = 0.0;
   double energy = problem.Energy(z, nullptr, &minimum);
   problem.Epsilon = std::max(1e-3, 2.0 * std::abs(minimum));
@@ -261,9 +260,7 @@ int UntangleHexes(HexMesh& mesh, const std::vector<char>& fixed, int rings)
       best = minimum;
       lastGain = stage;
     }
-    const double sigma = std::max(1.0 - energy / previous, 0.1);
-    const double mu = (1.0 - sigma) * 0.5 * (minimum + std::sqrt(problem.Epsilon * problem.Epsilon + minimum * minimum));
-    problem.Epsilon = minimum < mu ? 2.0 * std::sqrt(mu * (mu - minimum)) : 1e-10;
+    problem.Epsilon = NextEpsilon(problem.Epsilon, minimum, energy, previous);
     energy = problem.Energy(z, nullptr, &minimum);
   }
   const std::vector<Vec3> original = mesh.Points;

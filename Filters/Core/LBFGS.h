@@ -1,6 +1,7 @@
 /**
  * @file LBFGS.h
- * @brief A small L-BFGS minimizer for the untangling energies (polycube patches, hex meshes).
+ * @brief A small L-BFGS minimizer and the ε schedule for the foldover-free untangling energies (polycube
+ * patches, hex meshes).
  *
  * Problem: `double Energy(const Eigen::VectorXd& z, Eigen::VectorXd* gradient) const`, the gradient written
  * when asked; an infinite or NaN energy is a barrier the line search backs away from.
@@ -10,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -92,6 +94,15 @@ void MinimizeLBFGS(const Problem& problem, Eigen::VectorXd& z, int iterations)
     }
   }
 }
+/// Garanzha et al. 2021's update of ε after a stage that took the energy from `previousEnergy` to `energy` and
+/// left `minimum` as the smallest Jacobian determinant: ε shrinks faster the less the stage gained.
+inline double NextEpsilon(double epsilon, double minimum, double energy, double previousEnergy)
+{
+  const double sigma = std::max(1.0 - energy / previousEnergy, 0.1);
+  const double mu = (1.0 - sigma) * 0.5 * (minimum + std::sqrt(epsilon * epsilon + minimum * minimum));
+  return minimum < mu ? 2.0 * std::sqrt(mu * (mu - minimum)) : 1e-10;
+}
+
 } // namespace polycubehex
 
 #endif

@@ -542,9 +542,7 @@ int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, cons
           fewestInverted = inverted;
           lastGain = stage;
         }
-        const double sigma = std::max(1.0 - energy / before, 0.1);
-        const double mu = (1.0 - sigma) * 0.5 * (minimum + std::sqrt(problem.Epsilon * problem.Epsilon + minimum * minimum));
-        problem.Epsilon = minimum < mu ? 2.0 * std::sqrt(mu * (mu - minimum)) : 1e-10;
+        problem.Epsilon = NextEpsilon(problem.Epsilon, minimum, energy, before);
         energy = problem.Energy(z, nullptr, &minimum);
       }
       const std::vector<Vec3> previous = x;
