@@ -81,6 +81,23 @@ double HexScaledJacobian(const HexMesh& mesh, int hex)
   return HexScaledJacobian(Corners(mesh, hex));
 }
 
+int CountInvertedHexes(const HexMesh& mesh, double* minimum)
+{
+  int inverted = 0;
+  double smallest = 1.0;
+  for (int h = 0; h < mesh.NumberOfHexes(); ++h)
+  {
+    const double quality = HexScaledJacobian(mesh, h);
+    smallest = std::min(smallest, quality);
+    inverted += quality <= 0.0 ? 1 : 0;
+  }
+  if (minimum)
+  {
+    *minimum = smallest;
+  }
+  return inverted;
+}
+
 double HexVolume(const HexMesh& mesh, int hex)
 {
   // Divergence theorem over the 6 faces, each split into two triangles from its first vertex: exact for planar

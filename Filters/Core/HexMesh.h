@@ -40,6 +40,9 @@ double HexScaledJacobian(const HexMesh& mesh, int hex);
 /// The scaled Jacobian at each sample: the 8 corners, then the centre (HexScaledJacobian is their minimum).
 void HexCornerJacobians(const HexMesh& mesh, int hex, double values[HexJacobianSamples]);
 
+/// The number of hexes with a scaled Jacobian ≤ 0; `minimum`, when given, gets the smallest scaled Jacobian.
+int CountInvertedHexes(const HexMesh& mesh, double* minimum = nullptr);
+
 /// Signed volume of one hex (the mean of its corner tetrahedra; positive for a well-oriented hex).
 double HexVolume(const HexMesh& mesh, int hex);
 

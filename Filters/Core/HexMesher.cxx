@@ -84,18 +84,6 @@ HexMesherResult MeshPolycubeOnce(const TriangleMesh& input, const std::vector<Ve
   return result;
 }
 
-int InvertedHexes(const HexMesh& mesh, double* minimum)
-{
-  int inverted = 0;
-  *minimum = 1.0;
-  for (int h = 0; h < mesh.NumberOfHexes(); ++h)
-  {
-    const double quality = HexScaledJacobian(mesh, h);
-    *minimum = std::min(*minimum, quality);
-    inverted += quality <= 0.0 ? 1 : 0;
-  }
-  return inverted;
-}
 } // namespace
 
 HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>& polycube,
@@ -126,7 +114,7 @@ HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>&
       break;
     }
     double minimum = 0.0;
-    const int inverted = InvertedHexes(result.Mesh, &minimum);
+    const int inverted = CountInvertedHexes(result.Mesh, &minimum);
     if (bestInverted < 0 || inverted < bestInverted || (inverted == bestInverted && minimum > bestMinimum))
     {
       best = std::move(result);

@@ -142,21 +142,12 @@ struct HexProblem
   }
 };
 
-int CountInverted(const HexMesh& mesh)
-{
-  int n = 0;
-  for (int h = 0; h < mesh.NumberOfHexes(); ++h)
-  {
-    n += HexScaledJacobian(mesh, h) <= 0.0 ? 1 : 0;
-  }
-  return n;
-}
 } // namespace
 
 int UntangleHexes(HexMesh& mesh, const std::vector<char>& fixed, int rings)
 {
   const int np = mesh.NumberOfPoints();
-  const int before = CountInverted(mesh);
+  const int before = CountInvertedHexes(mesh);
   if (before == 0)
   {
     return 0;
@@ -274,7 +265,7 @@ int UntangleHexes(HexMesh& mesh, const std::vector<char>& fixed, int rings)
       }
     }
   }
-  const int after = CountInverted(mesh);
+  const int after = CountInvertedHexes(mesh);
   if (after >= before)
   {
     mesh.Points = original;
