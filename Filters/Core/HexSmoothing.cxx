@@ -18,6 +18,15 @@ namespace
 constexpr double CreaseAngle = 30.0;
 // Sharpness k of the soft minimum −log Σ exp(−k J) / k that the optimization climbs.
 constexpr double SoftMinimumSharpness = 20.0;
+// The scaled Jacobian does not see an edge's length, so a max-min climb can shrink a hex edge to nothing (a
+// corner at 0 beats one at −0.5) and leave a hex no later move can open. A move may not shorten an edge below
+// this fraction of its length before the smoothing, unless the edge was shorter still.
+constexpr double CollapseFraction = 0.2;
+
+double Distance(const Vec3& a, const Vec3& b)
+{
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
 } // namespace
 
 int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, const MeshTopology& topology,
@@ -33,6 +42,26 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
       worst = std::min(worst, HexScaledJacobian(mesh, *h));
     }
     return worst;
+  };
+  std::vector<double> startLength(neighbours.Indices.size());
+  for (int v = 0; v < np; ++v)
+  {
+    for (int k = neighbours.Offsets[v]; k < neighbours.Offsets[v + 1]; ++k)
+    {
+      startLength[k] = Distance(mesh.Points[v], mesh.Points[neighbours.Indices[k]]);
+    }
+  }
+  // The shortest edge at v relative to its length at the start, capped at CollapseFraction.
+  auto shortestAround = [&](int v) {
+    double shortest = CollapseFraction;
+    for (int k = neighbours.Offsets[v]; k < neighbours.Offsets[v + 1]; ++k)
+    {
+      if (startLength[k] > 0.0)
+      {
+        shortest = std::min(shortest, Distance(mesh.Points[v], mesh.Points[neighbours.Indices[k]]) / startLength[k]);
+      }
+    }
+    return shortest;
   };
   // Input triangles at a crease: the normal of a triangle sharing a vertex turns by more than CreaseAngle.
   const std::vector<Vec3> normals = TriangleNormals(input);
@@ -107,9 +136,10 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
   auto tryMove = [&](int v, const Vec3& p, double before, bool strict) {
     const Vec3 previous = mesh.Points[v];
     const SurfacePoint previousSurface = map.Surface[v];
+    const double shortestBefore = shortestAround(v);
     place(v, p);
     const double after = worstAround(v);
-    if (strict ? after > before : after >= before)
+    if ((strict ? after > before : after >= before) && shortestAround(v) >= shortestBefore)
     {
       return after;
     }
@@ -188,7 +218,7 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
         }
         // Climb a soft minimum of the hexes around v (the plain minimum has no useful gradient where two hexes
         // tie); a step is kept when it raises the soft minimum without lowering the true one.
-        const double before = worstAround(v), softBefore = softAround(v);
+        const double before = worstAround(v), softBefore = softAround(v), shortestBefore = shortestAround(v);
         const double h = 1e-4 * size;
         Vec3 gradient{ 0.0, 0.0, 0.0 };
         const Vec3 p = mesh.Points[v];
@@ -212,7 +242,7 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
           const Vec3 q{ p[0] + step * gradient[0] / norm, p[1] + step * gradient[1] / norm,
             p[2] + step * gradient[2] / norm };
           place(v, q);
-          if (worstAround(v) >= before && softAround(v) > softBefore)
+          if (worstAround(v) >= before && softAround(v) > softBefore && shortestAround(v) >= shortestBefore)
           {
             ++kept;
             ++moved;

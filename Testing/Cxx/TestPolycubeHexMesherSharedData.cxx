@@ -30,8 +30,9 @@ int main(int argc, char* argv[])
     const char* KnownFailure;
   } models[] = { { "bunny_igl.obj", 0.0, nullptr }, { "bust_hexgen.obj", 0.0, nullptr }, { "eight.obj", 0.0, nullptr },
     { "fertility_hexgen.obj", 0.202,
-      "2 inverted hexes at the default cell size: two boundary grid vertices mapped almost onto one point of "
-      "the input collapse a hex edge there" },
+      "no inverted hex, but the minimum scaled Jacobian is below the authors' 0.202: the polycube squeezes the "
+      "model's thickness (0.277 to 0.075) and stretches a +Y sliver by the −Z plane about 13:1, whose boundary "
+      "hexes keep edges 1:30" },
     { "hepta_hexgen.obj", 0.242, nullptr }, { "rockerarm_hexgen.obj", 0.101, nullptr } };
   int meshed = 0;
   for (const auto& model : models)
