@@ -98,6 +98,18 @@ int CountInvertedHexes(const HexMesh& mesh, double* minimum)
   return inverted;
 }
 
+double MeanHexEdgeLength(const HexMesh& mesh, int hex)
+{
+  double length = 0.0;
+  for (const auto& edge : Edges)
+  {
+    const Vec3& a = mesh.Points[mesh.Hexes[hex][edge[0]]];
+    const Vec3& b = mesh.Points[mesh.Hexes[hex][edge[1]]];
+    length += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+  }
+  return length / 12.0;
+}
+
 double HexVolume(const HexMesh& mesh, int hex)
 {
   // Divergence theorem over the 6 faces, each split into two triangles from its first vertex: exact for planar

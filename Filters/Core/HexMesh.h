@@ -46,6 +46,9 @@ int CountInvertedHexes(const HexMesh& mesh, double* minimum = nullptr);
 /// Signed volume of one hex (the mean of its corner tetrahedra; positive for a well-oriented hex).
 double HexVolume(const HexMesh& mesh, int hex);
 
+/// The mean length of a hex's 12 edges.
+double MeanHexEdgeLength(const HexMesh& mesh, int hex);
+
 /**
  * Faces used by exactly one hex, ordered so that their normal points out of the mesh.
  * @param hexOfQuad when given, receives the hex of each quad.

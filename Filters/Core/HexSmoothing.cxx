@@ -4,6 +4,8 @@
 #include "HexUntangling.h"
 #include "SurfaceProjection.h"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -22,6 +24,8 @@ constexpr double SoftMinimumSharpness = 20.0;
 // corner at 0 beats one at −0.5) and leave a hex no later move can open. A move may not shorten an edge below
 // this fraction of its length before the smoothing, unless the edge was shorter still.
 constexpr double CollapseFraction = 0.2;
+// Relaxation rounds at most (each stops the next when it did not raise the minimum).
+constexpr int MaxRelaxRounds = 8;
 
 double Distance(const Vec3& a, const Vec3& b)
 {
@@ -147,7 +151,12 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
     map.Surface[v] = previousSurface;
     return -std::numeric_limits<double>::infinity();
   };
-  const int total = std::max(1, parameters.SmoothingIterations + parameters.OptimizationIterations);
+  std::vector<char> boundary(np, 0);
+  for (int v = 0; v < np; ++v)
+  {
+    boundary[v] = map.OnBoundary[v] ? 1 : 0;
+  }
+  const int total = std::max(1, parameters.SmoothingIterations + parameters.OptimizationIterations + MaxRelaxRounds);
   int kept = 0;
   for (int sweep = 0; sweep < parameters.SmoothingIterations; ++sweep)
   {
@@ -185,7 +194,7 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
   }
 
   // Climbs the soft minimum at the vertices of the hexes below the quality threshold.
-  auto optimize = [&]() {
+  auto optimize = [&](bool report) {
     for (int iteration = 0; iteration < parameters.OptimizationIterations; ++iteration)
     {
       std::vector<int> active;
@@ -252,7 +261,10 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
           map.Surface[v] = surfaceBefore;
         }
       }
-      ReportProgress(progress, double(parameters.SmoothingIterations + iteration + 1) / total);
+      if (report)
+      {
+        ReportProgress(progress, double(parameters.SmoothingIterations + iteration + 1) / total);
+      }
       if (moved == 0)
       {
         break;
@@ -280,25 +292,75 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
     }
     return inverted;
   };
+  // The hexes below the quality threshold and two rings around them relaxed together (HexUntangling.h: an
+  // energy of every hex's distortion, where the max-min climb sees one hex at a time), then climbed again;
+  // kept while the minimum rises with no more hexes inverted. Boundary vertices slide on the input, crease
+  // ones too (what pins a bad hex is most often a crease vertex the mapping put off the crease), but for the
+  // polycube corners on a crease, which hold the shape's sharp corners.
+  auto relax = [&]() {
+    for (int round = 0; round < MaxRelaxRounds; ++round)
+    {
+      double minimumBefore = 0.0;
+      const int invertedBefore = CountInvertedHexes(mesh, &minimumBefore);
+      std::vector<SlidingPlane> planes(np);
+      std::vector<char> fixed = boundary;
+      for (int v = 0; v < np; ++v)
+      {
+        if (map.OnBoundary[v] && map.Surface[v].Triangle >= 0 && (movable(v) || map.Faces[v] < 3))
+        {
+          const Eigen::Vector3d n(normals[map.Surface[v].Triangle].data());
+          const Eigen::Vector3d t0 =
+            n.cross(std::abs(n[0]) < 0.6 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).normalized();
+          const Eigen::Vector3d t1 = n.cross(t0);
+          planes[v].Slides = true;
+          planes[v].Tangents[0] = { t0[0], t0[1], t0[2] };
+          planes[v].Tangents[1] = { t1[0], t1[1], t1[2] };
+          fixed[v] = 0;
+        }
+      }
+      const std::vector<Vec3> points = mesh.Points;
+      const std::vector<SurfacePoint> surface = map.Surface;
+      const SurfaceProjector projector = [&](int v, const Vec3& p) {
+        return Evaluate(input, ProjectNear(input, topology, p, surface[v].Triangle));
+      };
+      if (RelaxHexes(mesh, fixed, planes, projector, parameters.QualityThreshold) == 0)
+      {
+        break;
+      }
+      for (int v = 0; v < np; ++v)
+      {
+        if (planes[v].Slides)
+        {
+          place(v, mesh.Points[v]);
+        }
+      }
+      optimize(false);
+      double minimumAfter = 0.0;
+      const int invertedAfter = CountInvertedHexes(mesh, &minimumAfter);
+      ReportProgress(progress, double(parameters.SmoothingIterations + parameters.OptimizationIterations + round + 1) / total);
+      if (invertedAfter > invertedBefore || (invertedAfter == invertedBefore && minimumAfter <= minimumBefore))
+      {
+        mesh.Points = points;
+        map.Surface = surface;
+        break;
+      }
+    }
+  };
   // Two passes, each first unlocking the crease vertices around the hexes still inverted (validity first); the
   // second only if some still are. A fold that single moves cannot undo is then untangled as a whole
   // (HexUntangling.h), boundary fixed, and the optimization climbs once more.
   unlockAroundInverted();
-  optimize();
+  optimize(true);
   if (unlockAroundInverted())
   {
-    optimize();
+    optimize(true);
   }
   if (unlockAroundInverted())
   {
-    std::vector<char> fixed(np, 0);
-    for (int v = 0; v < np; ++v)
-    {
-      fixed[v] = map.OnBoundary[v] ? 1 : 0;
-    }
-    UntangleHexes(mesh, fixed);
-    optimize();
+    UntangleHexes(mesh, boundary);
+    optimize(true);
   }
+  relax();
   ReportProgress(progress, 1.0);
   return kept;
 }

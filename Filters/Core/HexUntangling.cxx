@@ -17,6 +17,7 @@ namespace
 constexpr int EpsilonStages = 50;
 constexpr int StallStages = 20;
 constexpr int IterationsPerStage = 100;
+constexpr int RelaxStages = 2; // after the region is unfolded
 
 // Each Jacobian sample of a hex is three edge vectors, each a combination of the 8 vertices: at a corner the
 // three edges leaving it (right-handed), at the centre the principal axes over 4 (Verdict's).
@@ -59,13 +60,41 @@ struct HexProblem
   std::vector<int> Hexes;           // of the region
   std::vector<double> InverseScale; // per region hex
   std::vector<int> Unknown;         // per point: index of its first coordinate in z, or -1
+  std::vector<int> Free;            // the points with unknowns
+  std::vector<int> FreeIndex;       // per point: its index in Free, or -1
+  const std::vector<SlidingPlane>* Planes = nullptr; // per point, when some vertices slide
+  const SurfaceProjector* Projector = nullptr;
   double Epsilon = 1.0;
 
+  bool Slides(int v) const { return this->Planes && (*this->Planes)[v].Slides; }
+
+  Eigen::Vector3d Position(int v) const
+  {
+    return Eigen::Vector3d(this->Mesh->Points[v][0], this->Mesh->Points[v][1], this->Mesh->Points[v][2]);
+  }
+
+  // A sliding vertex has two unknowns, its offsets along the plane's two tangents from where it started, and
+  // sits where the projector puts that point.
   Eigen::Vector3d Point(const Eigen::VectorXd& z, int v) const
   {
     const int u = this->Unknown[v];
-    return u >= 0 ? Eigen::Vector3d(z[u], z[u + 1], z[u + 2])
-                  : Eigen::Vector3d(this->Mesh->Points[v][0], this->Mesh->Points[v][1], this->Mesh->Points[v][2]);
+    if (u < 0)
+    {
+      return this->Position(v);
+    }
+    if (this->Slides(v))
+    {
+      const SlidingPlane& plane = (*this->Planes)[v];
+      const Eigen::Vector3d p = this->Position(v) + z[u] * Eigen::Vector3d(plane.Tangents[0].data()) +
+        z[u + 1] * Eigen::Vector3d(plane.Tangents[1].data());
+      if (!*this->Projector)
+      {
+        return p;
+      }
+      const Vec3 q = (*this->Projector)(v, { p[0], p[1], p[2] });
+      return Eigen::Vector3d(q[0], q[1], q[2]);
+    }
+    return Eigen::Vector3d(z[u], z[u + 1], z[u + 2]);
   }
 
   double Energy(const Eigen::VectorXd& z, Eigen::VectorXd* gradient, double* minimumDeterminant = nullptr) const
@@ -75,6 +104,12 @@ struct HexProblem
     {
       gradient->setZero(z.size());
     }
+    // Each free point once (a projection costs more than a look-up).
+    std::vector<Eigen::Vector3d> moved(this->Free.size());
+    for (size_t k = 0; k < this->Free.size(); ++k)
+    {
+      moved[k] = this->Point(z, this->Free[k]);
+    }
     double energy = 0.0, worst = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < this->Hexes.size(); ++i)
     {
@@ -82,7 +117,8 @@ struct HexProblem
       Eigen::Vector3d p[8];
       for (int v = 0; v < 8; ++v)
       {
-        p[v] = this->Point(z, hex[v]);
+        const int u = this->Unknown[hex[v]];
+        p[v] = u >= 0 ? moved[this->FreeIndex[hex[v]]] : this->Position(hex[v]);
       }
       for (int s = 0; s < HexJacobianSamples; ++s)
       {
@@ -127,6 +163,13 @@ struct HexProblem
             g += table.Coefficients[s][k][v] * dj.col(k);
           }
           g *= this->InverseScale[i];
+          if (this->Slides(hex[v]))
+          {
+            const SlidingPlane& plane = (*this->Planes)[hex[v]];
+            (*gradient)[u] += g.dot(Eigen::Vector3d(plane.Tangents[0].data()));
+            (*gradient)[u + 1] += g.dot(Eigen::Vector3d(plane.Tangents[1].data()));
+            continue;
+          }
           for (int c = 0; c < 3; ++c)
           {
             (*gradient)[u + c] += g[c];
@@ -142,25 +185,20 @@ struct HexProblem
   }
 };
 
-} // namespace
-
-int UntangleHexes(HexMesh& mesh, const std::vector<char>& fixed, int rings)
+// The region: `rings` rings of hexes around the seeds; its free vertices are the non-fixed ones all of whose
+// hexes are in it. Minimizes the energy over them, ε shrinking until no sample is folded, then `polishStages`
+// more stages; writes the result into the mesh. Returns the number of free vertices.
+int MinimizeAround(HexMesh& mesh, const std::vector<char>& seeds, const std::vector<char>& fixed,
+  const std::vector<SlidingPlane>* planes, const SurfaceProjector* projector, int rings, int polishStages)
 {
   const int np = mesh.NumberOfPoints();
-  const int before = CountInvertedHexes(mesh);
-  if (before == 0)
-  {
-    return 0;
-  }
   const CompressedRows hexes = VertexHexes(mesh);
-  // The region: rings of hexes around the inverted ones; its free vertices are those all of whose hexes are in it.
-  std::vector<char> inRegion(mesh.NumberOfHexes(), 0);
+  std::vector<char> inRegion = seeds;
   std::vector<int> frontier;
   for (int h = 0; h < mesh.NumberOfHexes(); ++h)
   {
-    if (HexScaledJacobian(mesh, h) <= 0.0)
+    if (inRegion[h])
     {
-      inRegion[h] = 1;
       frontier.push_back(h);
     }
   }
@@ -185,8 +223,11 @@ int UntangleHexes(HexMesh& mesh, const std::vector<char>& fixed, int rings)
   }
   HexProblem problem;
   problem.Mesh = &mesh;
+  problem.Planes = planes;
+  problem.Projector = projector;
   problem.Unknown.assign(np, -1);
-  int unknowns = 0;
+  problem.FreeIndex.assign(np, -1);
+  int unknowns = 0, free = 0;
   for (int h = 0; h < mesh.NumberOfHexes(); ++h)
   {
     if (!inRegion[h])
@@ -194,16 +235,7 @@ int UntangleHexes(HexMesh& mesh, const std::vector<char>& fixed, int rings)
       continue;
     }
     problem.Hexes.push_back(h);
-    double length = 0.0;
-    constexpr int edges[12][2] = { { 0, 1 }, { 1, 2 }, { 2, 3 }, { 3, 0 }, { 4, 5 }, { 5, 6 }, { 6, 7 }, { 7, 4 },
-      { 0, 4 }, { 1, 5 }, { 2, 6 }, { 3, 7 } };
-    for (const auto& e : edges)
-    {
-      const Vec3& a = mesh.Points[mesh.Hexes[h][e[0]]];
-      const Vec3& b = mesh.Points[mesh.Hexes[h][e[1]]];
-      length += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2])) / 12.0;
-    }
-    problem.InverseScale.push_back(1.0 / std::max(length, 1e-300));
+    problem.InverseScale.push_back(1.0 / std::max(MeanHexEdgeLength(mesh, h), 1e-300));
     for (int v : mesh.Hexes[h])
     {
       if (fixed[v] || problem.Unknown[v] >= 0)
@@ -217,18 +249,21 @@ int UntangleHexes(HexMesh& mesh, const std::vector<char>& fixed, int rings)
       }
       if (inside)
       {
-        problem.Unknown[v] = 3 * unknowns++;
+        problem.Unknown[v] = unknowns;
+        unknowns += problem.Slides(v) ? 2 : 3;
+        problem.FreeIndex[v] = free++;
+        problem.Free.push_back(v);
       }
     }
   }
   if (unknowns == 0)
   {
-    return before;
+    return 0;
   }
-  Eigen::VectorXd z(3 * unknowns);
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(unknowns);
   for (int v = 0; v < np; ++v)
   {
-    if (problem.Unknown[v] >= 0)
+    if (problem.Unknown[v] >= 0 && !problem.Slides(v))
     {
       for (int c = 0; c < 3; ++c)
       {
@@ -238,12 +273,20 @@ int UntangleHexes(HexMesh& mesh, const std::vector<char>& fixed, int rings)
   }
   double minimum = 0.0;
   double energy = problem.Energy(z, nullptr, &minimum);
-  problem.Epsilon = std::max(1e-3, 2.0 * std::abs(minimum));
+  // Unfolded already: ε so small that χ(D) = D to rounding, a true barrier (a larger ε lets a sample fold
+  // when that relaxes many others).
+  problem.Epsilon = minimum > 0.0 ? 1e-10 : std::max(1e-3, 2.0 * std::abs(minimum));
+  energy = problem.Energy(z, nullptr, &minimum);
   double best = minimum;
-  int lastGain = 0;
-  for (int stage = 0; stage < EpsilonStages && minimum <= 0.0 && stage - lastGain <= StallStages; ++stage)
+  int lastGain = 0, polished = 0;
+  for (int stage = 0; stage < EpsilonStages && stage - lastGain <= StallStages && polished <= polishStages; ++stage)
   {
-    MinimizeLBFGS(problem, z, IterationsPerStage);
+    polished += minimum > 0.0 ? 1 : 0;
+    if (polished > polishStages)
+    {
+      break;
+    }
+    MinimizeLBFGS(problem, z, IterationsPerStage, true);
     const double previous = energy;
     energy = problem.Energy(z, nullptr, &minimum);
     if (minimum > best)
@@ -254,17 +297,35 @@ int UntangleHexes(HexMesh& mesh, const std::vector<char>& fixed, int rings)
     problem.Epsilon = NextEpsilon(problem.Epsilon, minimum, energy, previous);
     energy = problem.Energy(z, nullptr, &minimum);
   }
-  const std::vector<Vec3> original = mesh.Points;
+  std::vector<Vec3> moved = mesh.Points;
   for (int v = 0; v < np; ++v)
   {
     if (problem.Unknown[v] >= 0)
     {
-      for (int c = 0; c < 3; ++c)
-      {
-        mesh.Points[v][c] = z[problem.Unknown[v] + c];
-      }
+      const Eigen::Vector3d p = problem.Point(z, v);
+      moved[v] = { p[0], p[1], p[2] };
     }
   }
+  mesh.Points.swap(moved);
+  return free;
+}
+
+} // namespace
+
+int UntangleHexes(HexMesh& mesh, const std::vector<char>& fixed, int rings)
+{
+  const int before = CountInvertedHexes(mesh);
+  if (before == 0)
+  {
+    return 0;
+  }
+  std::vector<char> seeds(mesh.NumberOfHexes(), 0);
+  for (int h = 0; h < mesh.NumberOfHexes(); ++h)
+  {
+    seeds[h] = HexScaledJacobian(mesh, h) <= 0.0 ? 1 : 0;
+  }
+  const std::vector<Vec3> original = mesh.Points;
+  MinimizeAround(mesh, seeds, fixed, nullptr, nullptr, rings, 0);
   const int after = CountInvertedHexes(mesh);
   if (after >= before)
   {
@@ -272,6 +333,19 @@ int UntangleHexes(HexMesh& mesh, const std::vector<char>& fixed, int rings)
     return before;
   }
   return after;
+}
+
+int RelaxHexes(HexMesh& mesh, const std::vector<char>& fixed, const std::vector<SlidingPlane>& planes,
+  const SurfaceProjector& projector, double quality, int rings)
+{
+  std::vector<char> seeds(mesh.NumberOfHexes(), 0);
+  bool any = false;
+  for (int h = 0; h < mesh.NumberOfHexes(); ++h)
+  {
+    seeds[h] = HexScaledJacobian(mesh, h) < quality ? 1 : 0;
+    any = any || seeds[h];
+  }
+  return any ? MinimizeAround(mesh, seeds, fixed, &planes, &projector, rings, RelaxStages) : 0;
 }
 
 } // namespace polycubehex

@@ -18,6 +18,7 @@
 
 #include "HexMesh.h"
 
+#include <functional>
 #include <vector>
 
 namespace polycubehex
@@ -30,6 +31,26 @@ namespace polycubehex
  * @return the number of hexes left with a scaled Jacobian ≤ 0.
  */
 int UntangleHexes(HexMesh& mesh, const std::vector<char>& fixed, int rings = 2);
+
+/// A plane a boundary vertex may slide in (its surface's tangent plane): unit, orthogonal tangents.
+struct SlidingPlane
+{
+  bool Slides = false;
+  Vec3 Tangents[2] = { { 1.0, 0.0, 0.0 }, { 0.0, 1.0, 0.0 } };
+};
+
+/// Where a sliding vertex v goes for a point p of its plane (onto the surface it must stay on).
+using SurfaceProjector = std::function<Vec3(int v, const Vec3& p)>;
+
+/**
+ * Relaxes the hexes below a scaled Jacobian `quality` and `rings` rings around them with the same energy (which
+ * weighs every hex's distortion, not only the worst's), unfolding first, then two more ε stages. Vertices with
+ * planes[v].Slides move in their plane only; each evaluation puts them where `projector` says (the gradient
+ * treats the projection as the identity, the line search sees the true energy); the caller decides whether to
+ * keep the result (nothing here guarantees the minimum rises). Returns the number of vertices that moved.
+ */
+int RelaxHexes(HexMesh& mesh, const std::vector<char>& fixed, const std::vector<SlidingPlane>& planes,
+  const SurfaceProjector& projector, double quality, int rings = 2);
 
 } // namespace polycubehex
 

@@ -19,9 +19,11 @@ namespace polycubehex
 {
 
 /// L-BFGS (two-loop recursion, memory 8) with a backtracking Armijo line search, at most `iterations` steps;
-/// stops early when a step no longer lowers the energy.
+/// stops early when a step no longer lowers the energy. A steepest-descent step (no curvature pairs yet) is
+/// tried from length 1 in z, or, with `unitSteepestStep`, from a step of unit length: where a stiff barrier (1/D
+/// with D tiny) makes the gradient huge, a full step overshoots further than the backtracking reaches.
 template <typename Problem>
-void MinimizeLBFGS(const Problem& problem, Eigen::VectorXd& z, int iterations)
+void MinimizeLBFGS(const Problem& problem, Eigen::VectorXd& z, int iterations, bool unitSteepestStep = false)
 {
   constexpr int memory = 8;
   std::vector<Eigen::VectorXd> s, y;
@@ -53,7 +55,7 @@ void MinimizeLBFGS(const Problem& problem, Eigen::VectorXd& z, int iterations)
       y.clear();
       rho.clear();
     }
-    double step = 1.0;
+    double step = unitSteepestStep && s.empty() ? 1.0 / std::max(gradient.norm(), 1e-300) : 1.0;
     Eigen::VectorXd next, nextGradient;
     double nextEnergy = energy;
     bool accepted = false;

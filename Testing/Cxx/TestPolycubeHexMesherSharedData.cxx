@@ -1,8 +1,8 @@
 // The whole pipeline on the real surfaces of ../shared/data, fully automatic (vtkGHBECVTPolycube with its
 // defaults, then vtkPolycubeHexMesher with its defaults): for each model hexes, min/mean scaled Jacobian,
 // inverted hexes, Hausdorff distance and seconds. Zero inverted hexes on every model with a valid polycube,
-// and a minimum scaled Jacobian at least the authors' hand-assisted meshes' (fertility 0.202, rockerarm 0.101,
-// hepta 0.242). A model without a valid polycube is reported, not meshed. Skipped when the folder is absent.
+// and a minimum and mean scaled Jacobian at least the authors' hand-assisted meshes' (fertility 0.202 / 0.798,
+// rockerarm 0.101 / 0.817, hepta 0.242 / 0.897). A model without a valid polycube is reported, not meshed. Skipped when the folder is absent.
 // A model listed with a known failure (the README and the open issue say why) is reported as such; should it
 // come to pass, the test fails until the entry is removed, so the list cannot go stale.
 #include "FilterTesting.h"
@@ -26,14 +26,17 @@ int main(int argc, char* argv[])
   const struct
   {
     const char* File;
-    double ReferenceMinimum; // the authors' published meshes; 0 when none
+    double ReferenceMinimum, ReferenceMean; // the authors' published meshes; 0 when none
     const char* KnownFailure;
-  } models[] = { { "bunny_igl.obj", 0.0, nullptr }, { "bust_hexgen.obj", 0.0, nullptr }, { "eight.obj", 0.0, nullptr },
-    { "fertility_hexgen.obj", 0.202,
-      "no inverted hex, but the minimum scaled Jacobian is below the authors' 0.202: the polycube squeezes the "
-      "model's thickness (0.277 to 0.075) and stretches a +Y sliver by the −Z plane about 13:1, whose boundary "
-      "hexes keep edges 1:30" },
-    { "hepta_hexgen.obj", 0.242, nullptr }, { "rockerarm_hexgen.obj", 0.101, nullptr } };
+  } models[] = { { "bunny_igl.obj", 0.0, 0.0, nullptr }, { "bust_hexgen.obj", 0.0, 0.0, nullptr },
+    { "eight.obj", 0.0, 0.0, nullptr },
+    { "fertility_hexgen.obj", 0.202, 0.798,
+      "mean scaled Jacobian below the authors' 0.798: the polycube squeezes the model's thickness (0.277 to "
+      "0.075), so the hexes through it are far from cubes" },
+    { "hepta_hexgen.obj", 0.242, 0.897, nullptr },
+    { "rockerarm_hexgen.obj", 0.101, 0.817,
+      "mean scaled Jacobian below the authors' 0.817: 36 polycube corners against their 140 leave the arm's "
+      "bent parts on few, sheared cells" } };
   int meshed = 0;
   for (const auto& model : models)
   {
@@ -65,8 +68,8 @@ int main(int argc, char* argv[])
       seconds);
     CHECK(mesh->GetNumberOfCells() > 0);
     ++meshed;
-    const bool passes =
-      field("NumberOfInvertedCells") == 0.0 && field("MinScaledJacobian") >= model.ReferenceMinimum;
+    const bool passes = field("NumberOfInvertedCells") == 0.0 && field("MinScaledJacobian") >= model.ReferenceMinimum &&
+      field("MeanScaledJacobian") >= model.ReferenceMean;
     if (model.KnownFailure)
     {
       std::printf("  KNOWN FAILURE (not counted): %s\n", model.KnownFailure);
@@ -75,6 +78,7 @@ int main(int argc, char* argv[])
     }
     CHECK_EQUAL(field("NumberOfInvertedCells"), 0.0);
     CHECK(field("MinScaledJacobian") >= model.ReferenceMinimum);
+    CHECK(field("MeanScaledJacobian") >= model.ReferenceMean);
   }
   std::cout << meshed << " of 6 models meshed\n";
   return testharness::Finish("TestPolycubeHexMesherSharedData");
