@@ -41,10 +41,17 @@ void CornerJacobians(const std::array<Vec3, 8>& corners, double values[HexJacobi
   {
     p[c] = V(corners[c]);
   }
+  // Each corner's three edges are hex edges: their 12 lengths once, not 24 times.
+  double length[8][8];
+  for (const auto& edge : Edges)
+  {
+    length[edge[0]][edge[1]] = length[edge[1]][edge[0]] = (p[edge[1]] - p[edge[0]]).norm();
+  }
   for (int c = 0; c < 8; ++c)
   {
-    values[c] =
-      NormalizedDeterminant(p[CornerEdges[c][0]] - p[c], p[CornerEdges[c][1]] - p[c], p[CornerEdges[c][2]] - p[c]);
+    const int* e = CornerEdges[c];
+    const double lengths = length[c][e[0]] * length[c][e[1]] * length[c][e[2]];
+    values[c] = lengths > 0.0 ? (p[e[0]] - p[c]).dot((p[e[1]] - p[c]).cross(p[e[2]] - p[c])) / lengths : -1.0;
   }
   // Verdict also samples the centre, along the hex's principal axes: a hex can fold there with every corner
   // positive.

@@ -84,16 +84,17 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
       }
     }
   }
-  // A soft minimum over every corner of every hex around v: smooth where a hex's own minimum switches corners.
+  // A soft minimum over every Jacobian sample of every hex around v: smooth where a hex's own minimum switches
+  // samples.
   std::vector<double> softValues;
   auto softAround = [&](int v) {
     softValues.clear();
     double worst = std::numeric_limits<double>::infinity();
     for (const int* h = hexes.RowBegin(v); h != hexes.RowEnd(v); ++h)
     {
-      double corners[8];
-      HexCornerJacobians(mesh, *h, corners);
-      for (double c : corners)
+      double samples[HexJacobianSamples];
+      HexCornerJacobians(mesh, *h, samples);
+      for (double c : samples)
       {
         softValues.push_back(c);
         worst = std::min(worst, c);
@@ -123,20 +124,55 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
     }
     return map.Faces[v] == 1 || !crease[map.Surface[v].Triangle];
   };
-  // Moves v to p (projected when on the boundary); keeps it when the worst Jacobian around v is not worse
-  // than `before` (strictly better when `strict`).
+  // A polycube-edge vertex on a crease of the input moves only along the line through its two neighbours on
+  // that polycube edge, so that the crease stays covered (moved off it, even a vertex whose hexes must unfold
+  // cuts the shape's edge).
+  std::vector<std::array<int, 2>> creaseLine(np, { -1, -1 });
+  for (int v = 0; v < np; ++v)
+  {
+    if (!map.OnBoundary[v] || map.Faces[v] != 2 || map.Surface[v].Triangle < 0 || !crease[map.Surface[v].Triangle])
+    {
+      continue;
+    }
+    std::vector<int> along;
+    for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
+    {
+      if (map.OnBoundary[*w] && map.Faces[*w] >= 2)
+      {
+        along.push_back(*w);
+      }
+    }
+    if (along.size() == 2)
+    {
+      creaseLine[v] = { along[0], along[1] };
+    }
+  }
+  auto ontoCreaseLine = [&](int v, const Vec3& p) {
+    const Eigen::Vector3d a(mesh.Points[creaseLine[v][0]].data()), b(mesh.Points[creaseLine[v][1]].data());
+    const double length = (b - a).norm();
+    if (!(length > 0.0))
+    {
+      return p;
+    }
+    const Eigen::Vector3d d = (b - a) / length;
+    const Eigen::Vector3d q = a + (Eigen::Vector3d(p.data()) - a).dot(d) * d;
+    return Vec3{ q[0], q[1], q[2] };
+  };
   // Puts v at p, projected onto the input when it is a boundary vertex.
-  auto place = [&](int v, const Vec3& p) {
+  auto place = [&](int v, const Vec3& target) {
     if (map.OnBoundary[v])
     {
+      const Vec3 p = creaseLine[v][0] >= 0 ? ontoCreaseLine(v, target) : target;
       map.Surface[v] = ProjectNear(input, topology, p, map.Surface[v].Triangle);
       mesh.Points[v] = Evaluate(input, map.Surface[v]);
     }
     else
     {
-      mesh.Points[v] = p;
+      mesh.Points[v] = target;
     }
   };
+  // Moves v to p (projected when on the boundary); keeps it when the worst Jacobian around v is not worse
+  // than `before` (strictly better when `strict`).
   auto tryMove = [&](int v, const Vec3& p, double before, bool strict) {
     const Vec3 previous = mesh.Points[v];
     const SurfacePoint previousSurface = map.Surface[v];
@@ -294,9 +330,10 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
   };
   // The hexes below the quality threshold and two rings around them relaxed together (HexUntangling.h: an
   // energy of every hex's distortion, where the max-min climb sees one hex at a time), then climbed again;
-  // kept while the minimum rises with no more hexes inverted. Boundary vertices slide on the input, crease
-  // ones too (what pins a bad hex is most often a crease vertex the mapping put off the crease), but for the
-  // polycube corners on a crease, which hold the shape's sharp corners.
+  // kept while the minimum rises with no more hexes inverted. Boundary vertices slide on the input in their
+  // tangent plane, crease ones too and off their crease line (measured: held on it, the fertility's minimum
+  // fell from 0.14 to 0.003, the rocker arm's from 0.47 to 0.22), but for the polycube corners on a crease,
+  // which hold the shape's sharp corners.
   auto relax = [&]() {
     for (int round = 0; round < MaxRelaxRounds; ++round)
     {
@@ -331,7 +368,9 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
       {
         if (planes[v].Slides)
         {
-          place(v, mesh.Points[v]);
+          // Where the projector put it (and the energy saw it), without place()'s crease line.
+          map.Surface[v] = ProjectNear(input, topology, mesh.Points[v], surface[v].Triangle);
+          mesh.Points[v] = Evaluate(input, map.Surface[v]);
         }
       }
       optimize(false);

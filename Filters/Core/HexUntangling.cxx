@@ -137,7 +137,8 @@ struct HexProblem
         const double chi = 0.5 * (d + root);
         const double chiPrime = 0.5 * (1.0 + d / root);
         const double trace = j.squaredNorm();
-        const double shape = trace / std::cbrt(chi * chi);
+        const double chiTwoThirds = std::cbrt(chi * chi);
+        const double shape = trace / chiTwoThirds;
         const double volume = (d * d + 1.0) / chi;
         energy += shape + volume;
         if (!gradient)
@@ -148,7 +149,7 @@ struct HexProblem
         cofactor.col(0) = j.col(1).cross(j.col(2));
         cofactor.col(1) = j.col(2).cross(j.col(0));
         cofactor.col(2) = j.col(0).cross(j.col(1));
-        const Eigen::Matrix3d dj = 2.0 * j / std::cbrt(chi * chi) -
+        const Eigen::Matrix3d dj = 2.0 * j / chiTwoThirds -
           (2.0 / 3.0) * shape / chi * chiPrime * cofactor + (2.0 * d / chi - volume / chi * chiPrime) * cofactor;
         for (int v = 0; v < 8; ++v)
         {
