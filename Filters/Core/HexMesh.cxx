@@ -11,9 +11,6 @@ namespace polycubehex
 
 namespace
 {
-// The three edges leaving each corner, in right-handed order.
-constexpr int CornerEdges[8][3] = { { 1, 3, 4 }, { 2, 0, 5 }, { 3, 1, 6 }, { 0, 2, 7 }, { 7, 5, 0 }, { 4, 6, 1 },
-  { 5, 7, 2 }, { 6, 4, 3 } };
 // Faces with outward normals.
 constexpr int Faces[6][4] = { { 0, 3, 2, 1 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 }, { 1, 2, 6, 5 }, { 2, 3, 7, 6 },
   { 3, 0, 4, 7 } };
@@ -49,7 +46,7 @@ void CornerJacobians(const std::array<Vec3, 8>& corners, double values[HexJacobi
   }
   for (int c = 0; c < 8; ++c)
   {
-    const int* e = CornerEdges[c];
+    const int* e = HexCornerEdges[c];
     const double lengths = length[c][e[0]] * length[c][e[1]] * length[c][e[2]];
     values[c] = lengths > 0.0 ? (p[e[0]] - p[c]).dot((p[e[1]] - p[c]).cross(p[e[2]] - p[c])) / lengths : -1.0;
   }

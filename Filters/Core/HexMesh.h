@@ -32,6 +32,9 @@ struct HexMesh
 
 /// Where the scaled Jacobian is sampled: the 8 corners, then the centre.
 constexpr int HexJacobianSamples = 9;
+/// The three edges leaving each corner, in right-handed order (the corner samples' edge vectors).
+constexpr int HexCornerEdges[8][3] = { { 1, 3, 4 }, { 2, 0, 5 }, { 3, 1, 6 }, { 0, 2, 7 }, { 7, 5, 0 }, { 4, 6, 1 },
+  { 5, 7, 2 }, { 6, 4, 3 } };
 
 /// Scaled Jacobian of one hex from its 8 corner positions (1 for a cube, ≤ 0 when inverted somewhere).
 double HexScaledJacobian(const std::array<Vec3, 8>& corners);

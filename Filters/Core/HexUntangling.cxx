@@ -26,13 +26,11 @@ struct SampleTable
   double Coefficients[HexJacobianSamples][3][8] = {};
   SampleTable()
   {
-    constexpr int cornerEdges[8][3] = { { 1, 3, 4 }, { 2, 0, 5 }, { 3, 1, 6 }, { 0, 2, 7 }, { 7, 5, 0 },
-      { 4, 6, 1 }, { 5, 7, 2 }, { 6, 4, 3 } };
     for (int c = 0; c < 8; ++c)
     {
       for (int k = 0; k < 3; ++k)
       {
-        this->Coefficients[c][k][cornerEdges[c][k]] += 1.0;
+        this->Coefficients[c][k][HexCornerEdges[c][k]] += 1.0;
         this->Coefficients[c][k][c] -= 1.0;
       }
     }

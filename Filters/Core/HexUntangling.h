@@ -1,6 +1,7 @@
 /**
  * @file HexUntangling.h
- * @brief Unfolds the inverted hexes of a mesh by moving the free vertices around them.
+ * @brief Unfolds the inverted hexes of a mesh, or relaxes its worst ones, by moving the free vertices around them
+ * together.
  *
  * The guarded smoothing (HexSmoothing.h) moves one vertex at a time and never lets the worst hex around it get
  * worse, so it cannot leave a fold that needs several vertices to move together, or a neighbour to get worse
@@ -9,7 +10,8 @@
  * 3D: per Jacobian sample of every hex of the region (the 8 corners and the centre, where vtkMeshQuality's
  * scaled Jacobian looks), with J the sample's three edge vectors over the hex's initial mean edge length,
  * D = det J and χ(D) = (D + sqrt(ε² + D²)) / 2, the energy tr(JᵀJ) / χ(D)^(2/3) + (D² + 1) / χ(D), by L-BFGS
- * while ε shrinks. The result is kept only when fewer hexes are inverted.
+ * while ε shrinks (once every sample is unfolded, ε = 1e-10: χ(D) = D to rounding, a true barrier). UntangleHexes
+ * keeps its result only when fewer hexes are inverted; RelaxHexes leaves that choice to its caller.
  *
  * Preconditions: hexes in VTK_HEXAHEDRON order (HexMesh.h); `fixed` has one entry per point.
  */

@@ -1,7 +1,8 @@
 // Benchmark of the whole pipeline and of vtkPolycubeHexMesher.
-//   BenchmarkHexMesher MODEL...            per model: seconds of skeleton, polycube, and the mesher's stages
+//   BenchmarkHexMesher [--target N] MODEL...  per model: seconds of skeleton, polycube, and the mesher's stages
 //                                          (quantization + grid, mapping, pillowing, smoothing, quality), hexes,
-//                                          min/mean scaled Jacobian, inverted, Hausdorff / diagonal
+//                                          min/mean scaled Jacobian, inverted, Hausdorff / diagonal; with
+//                                          --target, the mesher's TargetNumberOfCells is N (else its defaults)
 //   BenchmarkHexMesher --scaling MODEL     the mesher at cell sizes 0.04, 0.02, 0.01, 0.005 of the diagonal
 //                                          (h halved three times): hexes, seconds, peak memory (each size in
 //                                          its own process, so that the peaks are its own)
@@ -19,6 +20,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace
@@ -45,8 +47,14 @@ int Table(int argc, char* argv[])
   std::printf("| model | triangles | skeleton s | polycube s | grid s | mapping s | pillowing s | smoothing s | "
               "quality s | total s | hexes | min SJ | mean SJ | inverted | Hausdorff / diagonal |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  int target = 0;
   for (int a = 1; a < argc; ++a)
   {
+    if (std::strcmp(argv[a], "--target") == 0 && a + 1 < argc)
+    {
+      target = std::atoi(argv[++a]);
+      continue;
+    }
     const std::string path = argv[a];
     const std::string name = path.substr(path.find_last_of('/') + 1);
     auto input = filtertesting::ReadSurface(path);
@@ -70,6 +78,7 @@ int Table(int argc, char* argv[])
     }
     vtkNew<vtkPolycubeHexMesher> mesher;
     mesher->SetInputConnection(polycube->GetOutputPort(0));
+    mesher->SetTargetNumberOfCells(target);
     mesher->Update();
     const double total = Since(start);
     vtkUnstructuredGrid* mesh = mesher->GetOutput(0);
