@@ -26,6 +26,12 @@ constexpr double SoftMinimumSharpness = 20.0;
 constexpr double CollapseFraction = 0.2;
 // Relaxation rounds at most (each stops the next when it did not raise the minimum).
 constexpr int MaxRelaxRounds = 8;
+// Before that, for the mean (when no hex is inverted): the hexes below MeanRelaxQuality, interior vertices
+// only, at most MaxMeanRelaxRounds while the mean rises; the minimum may fall, the rounds above raise it again.
+// (Measured: sliding the boundary for the mean took the L-block's Hausdorff distance past 1%; the max-min
+// climb after each round tripled the time for little; after the minimum's rounds, no round kept the minimum.)
+constexpr double MeanRelaxQuality = 0.8;
+constexpr int MaxMeanRelaxRounds = 3;
 
 double Distance(const Vec3& a, const Vec3& b)
 {
@@ -192,7 +198,8 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
   {
     boundary[v] = map.OnBoundary[v] ? 1 : 0;
   }
-  const int total = std::max(1, parameters.SmoothingIterations + parameters.OptimizationIterations + MaxRelaxRounds);
+  const int total =
+    std::max(1, parameters.SmoothingIterations + parameters.OptimizationIterations + MaxMeanRelaxRounds + MaxRelaxRounds);
   int kept = 0;
   for (int sweep = 0; sweep < parameters.SmoothingIterations; ++sweep)
   {
@@ -328,22 +335,36 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
     }
     return inverted;
   };
-  // The hexes below the quality threshold and two rings around them relaxed together (HexUntangling.h: an
-  // energy of every hex's distortion, where the max-min climb sees one hex at a time), then climbed again;
-  // kept while the minimum rises with no more hexes inverted. Boundary vertices slide on the input in their
+  // The hexes below `threshold` and two rings around them relaxed together (HexUntangling.h: an energy of every
+  // hex's distortion, where the max-min climb sees one hex at a time). For the minimum, then climbed again and
+  // kept while the minimum rises with no more hexes inverted; boundary vertices slide on the input in their
   // tangent plane, crease ones too and off their crease line (measured: held on it, the fertility's minimum
   // fell from 0.14 to 0.003, the rocker arm's from 0.47 to 0.22), but for the polycube corners on a crease,
-  // which hold the shape's sharp corners.
-  auto relax = [&]() {
-    for (int round = 0; round < MaxRelaxRounds; ++round)
+  // which hold the shape's sharp corners. For the mean (`forMean`): interior vertices only, kept while the mean
+  // rises.
+  auto meanQuality = [&]() {
+    double sum = 0.0;
+    for (int h = 0; h < mesh.NumberOfHexes(); ++h)
+    {
+      sum += HexScaledJacobian(mesh, h);
+    }
+    return sum / std::max(1, mesh.NumberOfHexes());
+  };
+  auto relax = [&](double threshold, bool forMean, int rounds, int progressOffset) {
+    for (int round = 0; round < rounds; ++round)
     {
       double minimumBefore = 0.0;
       const int invertedBefore = CountInvertedHexes(mesh, &minimumBefore);
+      const double meanBefore = forMean ? meanQuality() : 0.0;
+      if (forMean && invertedBefore > 0)
+      {
+        break;
+      }
       std::vector<SlidingPlane> planes(np);
       std::vector<char> fixed = boundary;
       for (int v = 0; v < np; ++v)
       {
-        if (map.OnBoundary[v] && map.Surface[v].Triangle >= 0 && (movable(v) || map.Faces[v] < 3))
+        if (!forMean && map.OnBoundary[v] && map.Surface[v].Triangle >= 0 && (movable(v) || map.Faces[v] < 3))
         {
           const Eigen::Vector3d n(normals[map.Surface[v].Triangle].data());
           const Eigen::Vector3d t0 =
@@ -360,10 +381,11 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
       const SurfaceProjector projector = [&](int v, const Vec3& p) {
         return Evaluate(input, ProjectNear(input, topology, p, surface[v].Triangle));
       };
-      if (RelaxHexes(mesh, fixed, planes, projector, parameters.QualityThreshold) == 0)
+      if (RelaxHexes(mesh, fixed, planes, projector, threshold) == 0)
       {
         break;
       }
+
       for (int v = 0; v < np; ++v)
       {
         if (planes[v].Slides)
@@ -373,11 +395,16 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
           mesh.Points[v] = Evaluate(input, map.Surface[v]);
         }
       }
-      optimize(false);
+      if (!forMean)
+      {
+        optimize(false);
+      }
       double minimumAfter = 0.0;
       const int invertedAfter = CountInvertedHexes(mesh, &minimumAfter);
-      ReportProgress(progress, double(parameters.SmoothingIterations + parameters.OptimizationIterations + round + 1) / total);
-      if (invertedAfter > invertedBefore || (invertedAfter == invertedBefore && minimumAfter <= minimumBefore))
+      ReportProgress(progress,
+        double(parameters.SmoothingIterations + parameters.OptimizationIterations + progressOffset + round + 1) / total);
+      const bool better = forMean ? meanQuality() > meanBefore : minimumAfter > minimumBefore;
+      if (invertedAfter > invertedBefore || (invertedAfter == invertedBefore && !better))
       {
         mesh.Points = points;
         map.Surface = surface;
@@ -399,7 +426,8 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
     UntangleHexes(mesh, boundary);
     optimize(true);
   }
-  relax();
+  relax(MeanRelaxQuality, true, MaxMeanRelaxRounds, 0);
+  relax(parameters.QualityThreshold, false, MaxRelaxRounds, MaxMeanRelaxRounds);
   ReportProgress(progress, 1.0);
   return kept;
 }
