@@ -27,11 +27,13 @@ constexpr double CollapseFraction = 0.2;
 // Relaxation rounds at most (each stops the next when it did not raise the minimum).
 constexpr int MaxRelaxRounds = 8;
 // Before that, for the mean (when no hex is inverted): the hexes below MeanRelaxQuality, interior vertices
-// only, at most MaxMeanRelaxRounds while the mean rises; the minimum may fall, the rounds above raise it again.
-// (Measured: sliding the boundary for the mean took the L-block's Hausdorff distance past 1%; the max-min
-// climb after each round tripled the time for little; after the minimum's rounds, no round kept the minimum.)
+// only, kept if the mean rises; the minimum may fall, the rounds above raise it again. (Measured: sliding the
+// boundary for the mean took the L-block's Hausdorff distance past 1%; the max-min climb after the round
+// tripled the time for little; after the minimum's rounds, no round kept the minimum; three rounds instead of
+// one gained 0.001 on the means and took the torus at 63k hexes from 7 to 34 s.)
 constexpr double MeanRelaxQuality = 0.8;
-constexpr int MaxMeanRelaxRounds = 3;
+constexpr int MaxMeanRelaxRounds = 1;
+constexpr int MeanRelaxStages = 1;
 
 double Distance(const Vec3& a, const Vec3& b)
 {
@@ -381,7 +383,7 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
       const SurfaceProjector projector = [&](int v, const Vec3& p) {
         return Evaluate(input, ProjectNear(input, topology, p, surface[v].Triangle));
       };
-      if (RelaxHexes(mesh, fixed, planes, projector, threshold) == 0)
+      if (RelaxHexes(mesh, fixed, planes, projector, threshold, 2, forMean ? MeanRelaxStages : 2) == 0)
       {
         break;
       }

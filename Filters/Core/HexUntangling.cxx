@@ -17,7 +17,6 @@ namespace
 constexpr int EpsilonStages = 50;
 constexpr int StallStages = 20;
 constexpr int IterationsPerStage = 100;
-constexpr int RelaxStages = 2; // after the region is unfolded
 
 // Each Jacobian sample of a hex is three edge vectors, each a combination of the 8 vertices: at a corner the
 // three edges leaving it (right-handed), at the centre the principal axes over 4 (Verdict's).
@@ -335,7 +334,7 @@ int UntangleHexes(HexMesh& mesh, const std::vector<char>& fixed, int rings)
 }
 
 int RelaxHexes(HexMesh& mesh, const std::vector<char>& fixed, const std::vector<SlidingPlane>& planes,
-  const SurfaceProjector& projector, double quality, int rings)
+  const SurfaceProjector& projector, double quality, int rings, int stages)
 {
   std::vector<char> seeds(mesh.NumberOfHexes(), 0);
   bool any = false;
@@ -344,7 +343,7 @@ int RelaxHexes(HexMesh& mesh, const std::vector<char>& fixed, const std::vector<
     seeds[h] = HexScaledJacobian(mesh, h) < quality ? 1 : 0;
     any = any || seeds[h];
   }
-  return any ? MinimizeAround(mesh, seeds, fixed, &planes, &projector, rings, RelaxStages) : 0;
+  return any ? MinimizeAround(mesh, seeds, fixed, &planes, &projector, rings, stages) : 0;
 }
 
 } // namespace polycubehex
