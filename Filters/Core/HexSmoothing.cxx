@@ -387,7 +387,6 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
       {
         break;
       }
-
       for (int v = 0; v < np; ++v)
       {
         if (planes[v].Slides)

@@ -84,7 +84,7 @@ struct HexProblem
       const SlidingPlane& plane = (*this->Planes)[v];
       const Eigen::Vector3d p = this->Position(v) + z[u] * Eigen::Vector3d(plane.Tangents[0].data()) +
         z[u + 1] * Eigen::Vector3d(plane.Tangents[1].data());
-      if (!*this->Projector)
+      if (!this->Projector || !*this->Projector)
       {
         return p;
       }
