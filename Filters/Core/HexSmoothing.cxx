@@ -366,7 +366,8 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
       std::vector<char> fixed = boundary;
       for (int v = 0; v < np; ++v)
       {
-        if (!forMean && map.OnBoundary[v] && map.Surface[v].Triangle >= 0 && (movable(v) || map.Faces[v] < 3))
+        if (!forMean && parameters.ProjectToSurface && map.OnBoundary[v] && map.Surface[v].Triangle >= 0 &&
+          (movable(v) || map.Faces[v] < 3))
         {
           const Eigen::Vector3d n(normals[map.Surface[v].Triangle].data());
           const Eigen::Vector3d t0 =

@@ -1,6 +1,7 @@
 // vtkPolycubeHexMesher on the Data models: all-hex, conforming meshes with no inverted hex, a closed manifold
 // boundary of the input's genus, scaled Jacobian ≥ 0.5, Hausdorff ≤ 1% of the diagonal, volume within 2%;
-// pillowing; field data against the cell data; determinism; progress; errors on what is not a valid polycube.
+// pillowing; ProjectToSurface off keeps the boundary where the mapping put it; field data against the cell data;
+// determinism; progress; errors on what is not a valid polycube.
 #include "FilterTesting.h"
 #include "vtkGHBECVTPolycube.h"
 #include "vtkPolycubeHexMesher.h"
@@ -11,6 +12,7 @@
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkMassProperties.h>
+#include <vtkMath.h>
 #include <vtkMeshQuality.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -44,6 +46,7 @@ struct Measured
   int BoundaryEuler = 0;
   int HexesWithTwoBoundaryFaces = 0;
   double Volume = 0.0;
+  std::set<vtkIdType> BoundaryVertices;
 };
 
 Measured Measure(vtkUnstructuredGrid* mesh)
@@ -98,6 +101,7 @@ Measured Measure(vtkUnstructuredGrid* mesh)
     m.HexesWithTwoBoundaryFaces += h.second >= 2 ? 1 : 0;
   }
   m.BoundaryEuler = static_cast<int>(vertices.size()) - static_cast<int>(edges.size()) + m.BoundaryFaces;
+  m.BoundaryVertices = vertices;
   vtkNew<vtkMeshQuality> quality;
   quality->SetInputData(mesh);
   quality->SetHexQualityMeasureToVolume();
@@ -184,6 +188,33 @@ void TestPillowing(const std::string& data)
   CHECK_EQUAL(Field(without.Mesh, "NumberOfInvertedCells"), 0.0);
   // The pillow layer: one hex per boundary quad of the grid.
   CHECK_EQUAL(with.Mesh->GetNumberOfCells(), without.Mesh->GetNumberOfCells() + without.BoundaryFaces);
+}
+
+// ProjectToSurface off: no smoothing stage moves a boundary vertex (the relaxation included), so the boundary
+// is exactly where the mapping put it, as with no smoothing at all.
+void TestProjectToSurfaceOff(const std::string& data)
+{
+  auto torus = filtertesting::ReadSurface(data + "/torus.vtp");
+  const Measured mapped = Measure(HexMesh(torus, [](vtkPolycubeHexMesher* m) {
+    m->ProjectToSurfaceOff();
+    m->SetSmoothingIterations(0);
+    m->SetOptimizationIterations(0);
+  }));
+  const Measured smoothed = Measure(HexMesh(torus, [](vtkPolycubeHexMesher* m) { m->ProjectToSurfaceOff(); }));
+  CHECK(mapped.BoundaryVertices == smoothed.BoundaryVertices && !mapped.BoundaryVertices.empty());
+  double moved = 0.0, interiorMoved = 0.0;
+  for (vtkIdType v = 0; v < mapped.Mesh->GetNumberOfPoints() && v < smoothed.Mesh->GetNumberOfPoints(); ++v)
+  {
+    double a[3], b[3];
+    mapped.Mesh->GetPoint(v, a);
+    smoothed.Mesh->GetPoint(v, b);
+    const double d = std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+    (mapped.BoundaryVertices.count(v) ? moved : interiorMoved) += d;
+  }
+  std::cout << "torus, ProjectToSurface off: boundary vertices moved by " << moved << " in all, interior by "
+            << interiorMoved << "\n";
+  CHECK_EQUAL(moved, 0.0);
+  CHECK(interiorMoved > 0.0);
 }
 
 void TestCellSize(const std::string& data)
@@ -282,6 +313,7 @@ int main(int argc, char* argv[])
   TestModel(data, "y_tubes", 0, 0.015);
   TestModel(data, "torus", 1, 0.015);
   TestPillowing(data);
+  TestProjectToSurfaceOff(data);
   TestCellSize(data);
   TestDeterminism(data);
   TestProgressAndErrors(data);
