@@ -107,9 +107,7 @@ double MeanHexEdgeLength(const HexMesh& mesh, int hex)
   double length = 0.0;
   for (const auto& edge : Edges)
   {
-    const Vec3& a = mesh.Points[mesh.Hexes[hex][edge[0]]];
-    const Vec3& b = mesh.Points[mesh.Hexes[hex][edge[1]]];
-    length += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+    length += Distance(mesh.Points[mesh.Hexes[hex][edge[0]]], mesh.Points[mesh.Hexes[hex][edge[1]]]);
   }
   return length / 12.0;
 }

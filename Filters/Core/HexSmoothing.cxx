@@ -34,11 +34,6 @@ constexpr int MaxRelaxRounds = 8;
 constexpr double MeanRelaxQuality = 0.8;
 constexpr int MaxMeanRelaxRounds = 1;
 constexpr int MeanRelaxStages = 1;
-
-double Distance(const Vec3& a, const Vec3& b)
-{
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-}
 } // namespace
 
 int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, const MeshTopology& topology,
@@ -263,12 +258,7 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
         double size = 0.0;
         for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
         {
-          double l2 = 0.0;
-          for (int c = 0; c < 3; ++c)
-          {
-            l2 += (mesh.Points[*w][c] - mesh.Points[v][c]) * (mesh.Points[*w][c] - mesh.Points[v][c]);
-          }
-          size += std::sqrt(l2) / neighbours.RowSize(v);
+          size += Distance(mesh.Points[*w], mesh.Points[v]) / neighbours.RowSize(v);
         }
         // Climb a soft minimum of the hexes around v (the plain minimum has no useful gradient where two hexes
         // tie); a step is kept when it raises the soft minimum without lowering the true one.

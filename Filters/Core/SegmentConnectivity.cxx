@@ -12,11 +12,6 @@ namespace polycubehex
 
 namespace
 {
-double Distance(const Vec3& a, const Vec3& b)
-{
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-}
-
 // Renumbers arbitrary ids to 0.. in the order of first appearance.
 int Renumber(std::vector<int>& ids)
 {

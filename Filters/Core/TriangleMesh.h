@@ -12,6 +12,7 @@
 #define PolycubeHex_TriangleMesh_h
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -97,6 +98,12 @@ private:
 
 /// Breadth-first rings over any adjacency: row r of the result lists r, then its rings 1..omega.
 CompressedRows RingNeighborhoods(const CompressedRows& adjacency, int omega);
+
+/// Euclidean distance between two points.
+inline double Distance(const Vec3& a, const Vec3& b)
+{
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
 
 /// Axis-aligned bounding-box diagonal of the points (0 for fewer than two distinct points).
 double BoundingBoxDiagonal(const std::vector<Vec3>& points);
