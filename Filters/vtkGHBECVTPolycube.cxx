@@ -197,27 +197,16 @@ int vtkGHBECVTPolycube::RequestData(
   parameters.MinimumChartArea = this->MinimumChartArea;
   parameters.MaxRepairIterations = this->MaxRepairIterations;
   polycubehex::PolycubeResult result;
+  bool usedSkeleton = false;
   try
   {
-    result = polycubehex::ConstructPolycube(
-      mesh, labelSpace, segments, parameters, [this](double f) { this->UpdateProgress(0.2 + 0.8 * f); });
+    result = polycubehex::ConstructPolycubeWithFallback(mesh, labelSpace, segments, parameters, usedSkeleton,
+      [this](double f) { this->UpdateProgress(0.2 + 0.8 * f); });
   }
   catch (const std::exception& e)
   {
     vtkErrorMacro("Polycube construction failed: " << e.what());
     return 0;
-  }
-  // No hand edits: when the skeleton's frames give no valid polycube, world axes (HBECVT) may, as on shapes
-  // whose parts are not tubes; keep whichever is valid, the skeleton's when both or neither are.
-  bool usedSkeleton = !labelSpace.empty();
-  if (usedSkeleton && !result.Valid)
-  {
-    polycubehex::PolycubeResult world = polycubehex::ConstructPolycube(mesh, {}, segments, parameters);
-    if (world.Valid)
-    {
-      result = std::move(world);
-      usedSkeleton = false;
-    }
   }
 
   polycubehex::BuildSurfaceOutput(input, surface, labeled);

@@ -29,7 +29,9 @@ add_library(PolycubeHexCore STATIC
   TriangleMesh.cxx)
 set_target_properties(PolycubeHexCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(PolycubeHexCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
-target_link_libraries(PolycubeHexCore PUBLIC Eigen3::Eigen PRIVATE Spectra::Spectra CGAL::CGAL CGAL::Eigen3_support)
+find_package(Threads REQUIRED) # Parallel.h
+target_link_libraries(PolycubeHexCore PUBLIC Eigen3::Eigen PRIVATE Spectra::Spectra CGAL::CGAL CGAL::Eigen3_support
+  Threads::Threads)
 target_compile_options(PolycubeHexCore PRIVATE -Wall -Wextra)
 # GCC 12 warns about std::set internals instantiated by CGAL's edge collapse (-Wdangling-pointer): a false
 # positive in library code, silenced for that one file.

@@ -7,7 +7,9 @@
 #include "SegmentConnectivity.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <future>
 #include <map>
 
 namespace polycubehex
@@ -168,6 +170,7 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
   const CompressedRows& edgeNeighbours = topology.GetTriangleEdgeNeighbors();
   for (int round = 0; round < parameters.MaxRepairIterations && surface.FlippedTriangles > 0; ++round)
   {
+    ReportProgress(progress, 0.8 + 0.05 * round / parameters.MaxRepairIterations);
     std::vector<int> labels = result.Labels;
     for (int t = 0; t < nt; ++t)
     {
@@ -207,16 +210,20 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
   // runs once, on the final labeling, when few triangles are left folded.
   if (surface.FlippedTriangles > 0 && surface.FlippedTriangles <= MaxPatchFlippedFraction * nt && check.Valid())
   {
-    // The patch stage for a candidate that single moves left folded, but not too much.
+    // The patch stage for a candidate that single moves left folded, but not too much. The relabel trials below
+    // change the labels only locally: patches away from the change keep their earlier layouts.
+    PatchLayoutCache layouts;
     auto untangle = [&](const std::vector<int>& labels, PolycubeSurface& s) {
       if (s.FlippedTriangles > 0 && s.FlippedTriangles <= MaxPatchFlippedFraction * nt)
       {
         const double diagonal = BoundingBoxDiagonal(s.Coordinates);
-        s.FlippedTriangles = UntanglePatches(mesh, topology, labels, 1e-12 * diagonal * diagonal, s.Coordinates);
+        s.FlippedTriangles = UntanglePatches(mesh, topology, labels, 1e-12 * diagonal * diagonal, s.Coordinates, &layouts);
       }
     };
+    ReportProgress(progress, 0.85);
     untangle(result.Labels, surface);
-    // What is left sits on polycube edges that the fit shrank to almost nothing: those shorter than a quarter
+    ReportProgress(progress, 0.9);
+      // What is left sits on polycube edges that the fit shrank to almost nothing: those shorter than a quarter
     // of their label-space length get a stiff equation for half of it, and the fit and untangling run again.
     const std::vector<PolycubeEdgeCurve> curves = PolycubeEdgeCurves(mesh, topology, result.Labels, check.Charts, labelSpace);
     std::vector<EdgeLengthTarget> targets;
@@ -244,7 +251,7 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
       }
       surface = std::move(candidate);
     }
-    // The last few folds: the folded triangles and the triangles around them take, as a whole, one label of
+      // The last few folds: the folded triangles and the triangles around them take, as a whole, one label of
     // their neighbourhood (best normal fit first); kept when the labeling stays valid and folds less.
     const CompressedRows& vertexTriangles = topology.GetVertexTriangles();
     for (int trial = 0; trial < MaxRelabelTrials && surface.FlippedTriangles > 0 &&
@@ -281,6 +288,7 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
         {
           break;
         }
+        ReportProgress(progress, 0.9 + 0.1 * trial / MaxRelabelTrials);
         std::vector<int> labels = result.Labels;
         for (int t : region)
         {
@@ -336,6 +344,60 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
   }
   result.Valid = result.InvalidReasons.empty();
   ReportProgress(progress, 1.0);
+  return result;
+}
+
+namespace
+{
+// Thrown by a progress callback to stop a pass whose result is no longer wanted.
+struct PassCancelled
+{
+};
+} // namespace
+
+PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std::vector<Eigen::Matrix3d>& labelSpace,
+  const std::vector<int>& segments, const PolycubeParameters& parameters, bool& usedLabelSpace,
+  const ProgressCallback& progress)
+{
+  usedLabelSpace = !labelSpace.empty();
+  if (labelSpace.empty())
+  {
+    return ConstructPolycube(mesh, labelSpace, segments, parameters, progress);
+  }
+  std::atomic<bool> cancelled(false);
+  std::future<PolycubeResult> world = std::async(std::launch::async, [&]() {
+    try
+    {
+      return ConstructPolycube(mesh, {}, segments, parameters, [&](double) {
+        if (cancelled)
+        {
+          throw PassCancelled();
+        }
+      });
+    }
+    catch (const PassCancelled&)
+    {
+      return PolycubeResult();
+    }
+  });
+  PolycubeResult result;
+  try
+  {
+    result = ConstructPolycube(mesh, labelSpace, segments, parameters, progress);
+  }
+  catch (...)
+  {
+    cancelled = true;
+    world.wait();
+    throw;
+  }
+  cancelled = result.Valid;
+  PolycubeResult fallback = world.get();
+  if (!result.Valid && fallback.Valid)
+  {
+    usedLabelSpace = false;
+    return fallback;
+  }
   return result;
 }
 

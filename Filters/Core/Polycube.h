@@ -11,7 +11,8 @@
  * the triangles are still flipped: the patch untangling (PolycubeUntangling.h), stiff lengths for polycube edges
  * the fit shrank below a quarter of their label-space length, and trials relabelling the last (at most 120) folds
  * as a whole with each label around them — the surface re-solved only within 4 vertex rings of the triangles
- * whose label changed, the rest held where it was unfolded —, each kept only when it folds less. The polycube is
+ * whose label changed, the rest held where it was unfolded, and patches left unchanged keeping their earlier
+ * layouts —, each kept only when it folds less. The polycube is
  * valid when the conditions hold and no deformed triangle is flipped; otherwise InvalidReasons says what failed.
  * With pre-segments, each segment is labelled by its own CVT (boundary term inside the segment only) and the
  * labels are joined before the repair.
@@ -64,6 +65,17 @@ struct PolycubeResult
  */
 PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eigen::Matrix3d>& labelSpace,
   const std::vector<int>& segments, const PolycubeParameters& parameters, const ProgressCallback& progress = {});
+
+/**
+ * No hand edits: the skeleton's frames first (gHBECVT), world axes (HBECVT) when those give no valid polycube,
+ * as on shapes whose parts are not tubes; the skeleton's result is kept when both or neither are valid. The
+ * world-axes pass runs on another thread at the same time, so that falling back costs no wall time, and stops
+ * as soon as the skeleton's pass turns out valid. `usedLabelSpace` says which result was kept. Progress is
+ * reported from the calling thread only.
+ */
+PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std::vector<Eigen::Matrix3d>& labelSpace,
+  const std::vector<int>& segments, const PolycubeParameters& parameters, bool& usedLabelSpace,
+  const ProgressCallback& progress = {});
 
 } // namespace polycubehex
 

@@ -306,7 +306,7 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
       {
         one = one && chart[*t] == chart[*begin];
       }
-      if (one)
+      if (one && (!anchor || anchor->Free[v]))
       {
         interior[chart[*begin]].push_back(v);
       }
@@ -364,7 +364,8 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
     }
   }
 
-  UntanglePolycube(mesh, topology, labels, flipThreshold, UntanglingSweeps, result.Coordinates);
+  UntanglePolycube(
+    mesh, topology, labels, flipThreshold, UntanglingSweeps, result.Coordinates, anchor ? &anchor->Free : nullptr);
   for (int t = 0; t < nt; ++t)
   {
     result.Flipped.push_back(flipped(result.Coordinates, t) ? 1 : 0);

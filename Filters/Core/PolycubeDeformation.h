@@ -64,7 +64,8 @@ struct DeformationAnchor
 /**
  * @param labelSpace rotation of each triangle into label space (empty: identity everywhere).
  * @param targets stiff lengths for some polycube edges (the fit alone can shrink a short edge to nothing).
- * @param anchor when given, only the free vertices move. Precondition: on each axis, the anchored vertices of
+ * @param anchor when given, only the free vertices move (in the fit, the chart relaxation and the single-vertex
+ *   untangling alike, so that the anchored part stays exactly as it was). Precondition: on each axis, the anchored vertices of
  *   one chart plane share their coordinate on the anchor; otherwise the result is not Solved.
  */
 PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& topology,

@@ -1,6 +1,7 @@
 #include "PolycubeUntangling.h"
 
 #include "LBFGS.h"
+#include "Parallel.h"
 #include "PolycubeLabeling.h"
 #include "SegmentConnectivity.h"
 
@@ -38,6 +39,9 @@ constexpr int PatchRounds = 2;
 constexpr int PatchRings = 5;
 constexpr int EpsilonStages = 50;
 constexpr int StallStages = 20;
+// L-BFGS steps per ε stage. Measured on the six real models: 30 gives the same validity as 100 in a third of
+// the time (more steps per stage unfold no more patches: the stages do the work); 10 left fertility invalid.
+constexpr int PatchIterations = 30;
 
 // Exact optimum of max r subject to the constraints, by enumerating the vertices of the feasible set (every
 // choice of m + 1 tight constraints). A star has about a dozen triangles, so that is at most a few hundred
@@ -223,7 +227,7 @@ int CountFlipped(const TriangleMesh& mesh, const std::vector<int>& labels, const
 } // namespace
 
 int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, const std::vector<int>& labels,
-  double flipThreshold, int maxSweeps, std::vector<Vec3>& x)
+  double flipThreshold, int maxSweeps, std::vector<Vec3>& x, const std::vector<char>* movable)
 {
   const int nt = mesh.NumberOfTriangles();
   const CompressedRows& vertexTriangles = topology.GetVertexTriangles();
@@ -263,7 +267,7 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
           free[m++] = d;
         }
       }
-      if (m == 0 || m == 3)
+      if (m == 0 || m == 3 || (movable && !(*movable)[v]))
       {
         continue;
       }
@@ -362,77 +366,191 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
   return remaining;
 }
 
+namespace
+{
+// The foldover-free layout of one patch (see UntanglePatches): the unknowns' values after the ε stages.
+std::vector<double> LayOutPatch(const TriangleMesh& mesh, const std::vector<int>& labels, const std::vector<int>& patch,
+  const std::vector<std::array<int, 3>>& unknown, const std::vector<std::pair<int, int>>& unknowns,
+  const std::vector<Vec3>& x)
+{
+  PatchProblem problem;
+  for (int t : patch)
+  {
+    const Triangle& tri = mesh.Triangles[t];
+    const Eigen::Vector3d a(mesh.Points[tri[0]][0], mesh.Points[tri[0]][1], mesh.Points[tri[0]][2]);
+    const Eigen::Vector3d e1 =
+      Eigen::Vector3d(mesh.Points[tri[1]][0], mesh.Points[tri[1]][1], mesh.Points[tri[1]][2]) - a;
+    const Eigen::Vector3d e2 =
+      Eigen::Vector3d(mesh.Points[tri[2]][0], mesh.Points[tri[2]][1], mesh.Points[tri[2]][2]) - a;
+    const double l1 = e1.norm(), twiceArea = e1.cross(e2).norm();
+    if (!(l1 > 0.0) || !(twiceArea > 0.0))
+    {
+      continue;
+    }
+    Eigen::Matrix2d reference;
+    reference << l1, e1.dot(e2) / l1, 0.0, twiceArea / l1;
+    const int d = labels[t] / 2, d1 = (d + 1) % 3, d2 = (d + 2) % 3;
+    const double sign = labels[t] % 2 == 0 ? 1.0 : -1.0;
+    problem.Triangles.push_back(t);
+    problem.Inverse.push_back(reference.inverse());
+    problem.Area.push_back(0.5 * twiceArea);
+    problem.Sign.push_back(sign);
+    for (int k = 0; k < 3; ++k)
+    {
+      const int v = tri[k];
+      problem.Unknown[k].push_back({ unknown[v][d1], unknown[v][d2] });
+      problem.Fixed[k].push_back(Eigen::Vector2d(x[v][d1], sign * x[v][d2]));
+    }
+  }
+  double meanArea = 0.0;
+  for (double a : problem.Area)
+  {
+    meanArea += a / problem.Area.size();
+  }
+  for (double& a : problem.Area)
+  {
+    a /= meanArea; // relative, so that ε and the energies do not depend on the model's size
+  }
+  Eigen::VectorXd z(unknowns.size());
+  for (size_t i = 0; i < unknowns.size(); ++i)
+  {
+    z[i] = x[unknowns[i].first][unknowns[i].second];
+  }
+  // The scale of J (the polycube against the input: they differ by the lattice's cell size, for instance).
+  double scale = 0.0;
+  {
+    for (size_t i = 0; i < problem.Triangles.size(); ++i)
+    {
+      Eigen::Vector2d p[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] = problem.Fixed[k][i];
+      }
+      Eigen::Matrix2d edges;
+      edges.col(0) = p[1] - p[0];
+      edges.col(1) = p[2] - p[0];
+      scale += std::abs((edges * problem.Inverse[i]).determinant()) / problem.Triangles.size();
+    }
+  }
+  scale = std::sqrt(std::max(scale, 1e-300));
+  for (Eigen::Matrix2d& inverse : problem.Inverse)
+  {
+    inverse /= scale;
+  }
+  double minimum = 0.0;
+  double energy = problem.Energy(z, nullptr, &minimum);
+  problem.Epsilon = std::max(1e-3, 2.0 * std::abs(minimum));
+  // Stages go on while they lower the number of inverted triangles now and then; a patch whose outline
+  // admits no unfolded layout would otherwise spend all of them.
+  int fewestInverted = std::numeric_limits<int>::max(), lastGain = 0;
+  for (int stage = 0; stage < EpsilonStages && minimum <= 0.0 && stage - lastGain <= StallStages; ++stage)
+  {
+    MinimizeLBFGS(problem, z, PatchIterations);
+    const double before = energy;
+    int inverted = 0;
+    energy = problem.Energy(z, nullptr, &minimum, &inverted);
+    if (inverted < fewestInverted)
+    {
+      fewestInverted = inverted;
+      lastGain = stage;
+    }
+    problem.Epsilon = NextEpsilon(problem.Epsilon, minimum, energy, before);
+    energy = problem.Energy(z, nullptr, &minimum);
+  }
+  return std::vector<double>(z.data(), z.data() + z.size());
+}
+} // namespace
+
 int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, const std::vector<int>& labels,
-  double flipThreshold, std::vector<Vec3>& x)
+  double flipThreshold, std::vector<Vec3>& x, PatchLayoutCache* cache)
 {
   const int nt = mesh.NumberOfTriangles();
   const CompressedRows& vertexTriangles = topology.GetVertexTriangles();
   auto flipped = [&](int t) { return SignedPolycubeArea(mesh, labels, x, t) <= flipThreshold; };
-  auto countFlipped = [&]() { return CountFlipped(mesh, labels, x, flipThreshold); };
-  std::vector<int> chart;
-  const int charts = LabelComponents(TriangleGraph(mesh, topology), labels, chart);
   const std::vector<int> fixedAxes = FixedAxes(mesh, labels);
-  int remaining = countFlipped();
-  // A patch laid out in vain is not tried again on the same triangles and coordinates: the result would be the
-  // same.
-  std::vector<std::vector<double>> rejected(charts);
+  int remaining = CountFlipped(mesh, labels, x, flipThreshold);
+  PatchLayoutCache local;
+  if (!cache)
+  {
+    cache = &local;
+  }
+  // Per vertex, its unknowns in the patch that holds it: patches share no vertex, so one array serves all.
+  std::vector<std::array<int, 3>> unknown(mesh.NumberOfPoints());
   for (int round = 0; round < PatchRounds && remaining > 0; ++round)
   {
-    bool improved = false;
-    for (int c = 0; c < charts; ++c)
+    // The triangles within PatchRings vertex rings of a flipped one, in any chart, split into the classes of
+    // triangles connected through shared vertices: patches that share no vertex, laid out independently.
+    std::vector<int> depth(nt, -1), frontier;
+    for (int t = 0; t < nt; ++t)
     {
-      // The patch: the triangles within PatchRings vertex rings of the chart's flipped ones, in any chart.
-      std::vector<int> depth(nt, -1), frontier;
-      for (int t = 0; t < nt; ++t)
+      if (flipped(t))
       {
-        if (chart[t] == c && flipped(t))
-        {
-          depth[t] = 0;
-          frontier.push_back(t);
-        }
+        depth[t] = 0;
+        frontier.push_back(t);
       }
-      if (frontier.empty())
+    }
+    for (int ring = 1; ring <= PatchRings; ++ring)
+    {
+      std::vector<int> next;
+      for (int t : frontier)
       {
-        continue;
-      }
-      std::vector<int> patch = frontier;
-      for (int ring = 1; ring <= PatchRings; ++ring)
-      {
-        std::vector<int> next;
-        for (int t : frontier)
+        for (int v : mesh.Triangles[t])
         {
-          for (int v : mesh.Triangles[t])
+          for (const int* u = vertexTriangles.RowBegin(v); u != vertexTriangles.RowEnd(v); ++u)
           {
-            for (const int* u = vertexTriangles.RowBegin(v); u != vertexTriangles.RowEnd(v); ++u)
+            if (depth[*u] < 0)
             {
-              if (depth[*u] < 0)
-              {
-                depth[*u] = ring;
-                next.push_back(*u);
-              }
+              depth[*u] = ring;
+              next.push_back(*u);
             }
           }
         }
-        std::sort(next.begin(), next.end());
-        patch.insert(patch.end(), next.begin(), next.end());
-        frontier.swap(next);
+      }
+      frontier.swap(next);
+    }
+    std::vector<std::vector<int>> patches;
+    std::vector<char> assigned(nt, 0);
+    for (int seed = 0; seed < nt; ++seed)
+    {
+      if (depth[seed] < 0 || assigned[seed])
+      {
+        continue;
+      }
+      std::vector<int> patch{ seed };
+      assigned[seed] = 1;
+      for (size_t i = 0; i < patch.size(); ++i)
+      {
+        for (int v : mesh.Triangles[patch[i]])
+        {
+          for (const int* u = vertexTriangles.RowBegin(v); u != vertexTriangles.RowEnd(v); ++u)
+          {
+            if (depth[*u] >= 0 && !assigned[*u])
+            {
+              assigned[*u] = 1;
+              patch.push_back(*u);
+            }
+          }
+        }
       }
       std::sort(patch.begin(), patch.end());
-      std::vector<double> signature(patch.begin(), patch.end());
+      patches.push_back(std::move(patch));
+    }
+    // Unknowns: the free axes (those no chart fixes) of the vertices all of whose triangles are in the patch.
+    const int count = static_cast<int>(patches.size());
+    std::vector<std::vector<std::pair<int, int>>> unknowns(count); // (vertex, axis)
+    std::vector<std::vector<double>> signatures(count);
+    std::vector<const std::vector<double>*> layouts(count, nullptr);
+    std::vector<int> toSolve;
+    for (int p = 0; p < count; ++p)
+    {
+      const std::vector<int>& patch = patches[p];
       for (int t : patch)
       {
         for (int v : mesh.Triangles[t])
         {
-          signature.insert(signature.end(), x[v].begin(), x[v].end());
+          unknown[v] = { -2, -2, -2 };
         }
       }
-      if (signature == rejected[c])
-      {
-        continue;
-      }
-      // Unknowns: the free axes (those no chart fixes) of the vertices all of whose triangles are in the patch.
-      std::vector<std::array<int, 3>> unknown(mesh.NumberOfPoints(), { -2, -2, -2 });
-      std::vector<std::pair<int, int>> unknowns; // (vertex, axis)
       for (int t : patch)
       {
         for (int v : mesh.Triangles[t])
@@ -451,115 +569,83 @@ int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, cons
             unknown[v][axis] = -1;
             if (inside && !(fixedAxes[v] & (1 << axis)))
             {
-              unknown[v][axis] = static_cast<int>(unknowns.size());
-              unknowns.emplace_back(v, axis);
+              unknown[v][axis] = static_cast<int>(unknowns[p].size());
+              unknowns[p].emplace_back(v, axis);
             }
           }
         }
       }
-      if (unknowns.empty())
+      if (unknowns[p].empty())
       {
         continue;
       }
-      PatchProblem problem;
+      std::vector<double>& signature = signatures[p];
+      signature.assign(patch.begin(), patch.end());
       for (int t : patch)
       {
-        const Triangle& tri = mesh.Triangles[t];
-        const Eigen::Vector3d a(mesh.Points[tri[0]][0], mesh.Points[tri[0]][1], mesh.Points[tri[0]][2]);
-        const Eigen::Vector3d e1 =
-          Eigen::Vector3d(mesh.Points[tri[1]][0], mesh.Points[tri[1]][1], mesh.Points[tri[1]][2]) - a;
-        const Eigen::Vector3d e2 =
-          Eigen::Vector3d(mesh.Points[tri[2]][0], mesh.Points[tri[2]][1], mesh.Points[tri[2]][2]) - a;
-        const double l1 = e1.norm(), twiceArea = e1.cross(e2).norm();
-        if (!(l1 > 0.0) || !(twiceArea > 0.0))
+        signature.push_back(labels[t]);
+        for (int v : mesh.Triangles[t])
         {
-          continue;
-        }
-        Eigen::Matrix2d reference;
-        reference << l1, e1.dot(e2) / l1, 0.0, twiceArea / l1;
-        const int d = labels[t] / 2, d1 = (d + 1) % 3, d2 = (d + 2) % 3;
-        const double sign = labels[t] % 2 == 0 ? 1.0 : -1.0;
-        problem.Triangles.push_back(t);
-        problem.Inverse.push_back(reference.inverse());
-        problem.Area.push_back(0.5 * twiceArea);
-        problem.Sign.push_back(sign);
-        for (int k = 0; k < 3; ++k)
-        {
-          const int v = tri[k];
-          problem.Unknown[k].push_back({ unknown[v][d1], unknown[v][d2] });
-          problem.Fixed[k].push_back(Eigen::Vector2d(x[v][d1], sign * x[v][d2]));
+          signature.insert(signature.end(), x[v].begin(), x[v].end());
         }
       }
-      double meanArea = 0.0;
-      for (double a : problem.Area)
+      const auto known = cache->Layouts.find(signature);
+      if (known != cache->Layouts.end())
       {
-        meanArea += a / problem.Area.size();
+        layouts[p] = &known->second;
       }
-      for (double& a : problem.Area)
+      else
       {
-        a /= meanArea; // relative, so that ε and the energies do not depend on the model's size
+        toSolve.push_back(p);
       }
-      Eigen::VectorXd z(unknowns.size());
-      for (size_t i = 0; i < unknowns.size(); ++i)
+    }
+    // The patches share no vertex: their layouts are independent, and each reads only its own part of x.
+    std::vector<std::vector<double>> solved(toSolve.size());
+    ParallelFor(static_cast<int>(toSolve.size()), [&](int i) {
+      const int p = toSolve[i];
+      solved[i] = LayOutPatch(mesh, labels, patches[p], unknown, unknowns[p], x);
+    });
+    for (size_t i = 0; i < toSolve.size(); ++i)
+    {
+      const int p = toSolve[i];
+      layouts[p] = &cache->Layouts.emplace(std::move(signatures[p]), std::move(solved[i])).first->second;
+    }
+    bool improved = false;
+    for (int p = 0; p < count; ++p)
+    {
+      if (!layouts[p])
       {
-        z[i] = x[unknowns[i].first][unknowns[i].second];
+        continue;
       }
-      // The scale of J (the polycube against the input: they differ by the lattice's cell size, for instance).
-      double scale = 0.0;
-      {
-        for (size_t i = 0; i < problem.Triangles.size(); ++i)
+      // Kept when the patch flips less: only its triangles touch the vertices that move.
+      auto patchFlips = [&]() {
+        int n = 0;
+        for (int t : patches[p])
         {
-          Eigen::Vector2d p[3];
-          for (int k = 0; k < 3; ++k)
-          {
-            p[k] = problem.Fixed[k][i];
-          }
-          Eigen::Matrix2d edges;
-          edges.col(0) = p[1] - p[0];
-          edges.col(1) = p[2] - p[0];
-          scale += std::abs((edges * problem.Inverse[i]).determinant()) / problem.Triangles.size();
+          n += flipped(t) ? 1 : 0;
         }
-      }
-      scale = std::sqrt(std::max(scale, 1e-300));
-      for (Eigen::Matrix2d& inverse : problem.Inverse)
+        return n;
+      };
+      const int before = patchFlips();
+      const std::vector<double>& z = *layouts[p];
+      std::vector<double> previous(unknowns[p].size());
+      for (size_t i = 0; i < unknowns[p].size(); ++i)
       {
-        inverse /= scale;
+        previous[i] = x[unknowns[p][i].first][unknowns[p][i].second];
+        x[unknowns[p][i].first][unknowns[p][i].second] = z[i];
       }
-      double minimum = 0.0;
-      double energy = problem.Energy(z, nullptr, &minimum);
-      problem.Epsilon = std::max(1e-3, 2.0 * std::abs(minimum));
-      // Stages go on while they lower the number of inverted triangles now and then; a patch whose outline
-      // admits no unfolded layout would otherwise spend all of them.
-      int fewestInverted = std::numeric_limits<int>::max(), lastGain = 0;
-      for (int stage = 0; stage < EpsilonStages && minimum <= 0.0 && stage - lastGain <= StallStages; ++stage)
+      const int after = patchFlips();
+      if (after < before)
       {
-        MinimizeLBFGS(problem, z, 100);
-        const double before = energy;
-        int inverted = 0;
-        energy = problem.Energy(z, nullptr, &minimum, &inverted);
-        if (inverted < fewestInverted)
-        {
-          fewestInverted = inverted;
-          lastGain = stage;
-        }
-        problem.Epsilon = NextEpsilon(problem.Epsilon, minimum, energy, before);
-        energy = problem.Energy(z, nullptr, &minimum);
-      }
-      const std::vector<Vec3> previous = x;
-      for (size_t i = 0; i < unknowns.size(); ++i)
-      {
-        x[unknowns[i].first][unknowns[i].second] = z[i];
-      }
-      const int after = countFlipped();
-      if (after < remaining)
-      {
-        remaining = after;
+        remaining -= before - after;
         improved = true;
       }
       else
       {
-        x = previous;
-        rejected[c] = std::move(signature);
+        for (size_t i = 0; i < unknowns[p].size(); ++i)
+        {
+          x[unknowns[p][i].first][unknowns[p][i].second] = previous[i];
+        }
       }
     }
     if (!improved)

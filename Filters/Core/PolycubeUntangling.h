@@ -19,6 +19,7 @@
 
 #include "TriangleMesh.h"
 
+#include <map>
 #include <vector>
 
 namespace polycubehex
@@ -30,23 +31,35 @@ double SignedPolycubeArea(const TriangleMesh& mesh, const std::vector<int>& labe
 /**
  * Moves the vertices around flipped triangles along their free axes, at most `maxSweeps` sweeps.
  * @param flipThreshold a triangle counts as flipped when SignedPolycubeArea is at or below this.
+ * @param movable per vertex, nonzero where it may move; null: everywhere.
  * @return the number of flipped triangles left.
  */
 int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, const std::vector<int>& labels,
-  double flipThreshold, int maxSweeps, std::vector<Vec3>& coordinates);
+  double flipThreshold, int maxSweeps, std::vector<Vec3>& coordinates, const std::vector<char>* movable = nullptr);
+
+/// Patch layouts already computed (see UntanglePatches).
+struct PatchLayoutCache
+{
+  /// A patch's signature (its triangles, their labels, their vertices' coordinates) → its unknowns' layout.
+  std::map<std::vector<double>, std::vector<double>> Layouts;
+};
 
 /**
- * For what single moves cannot unfold (a fan squeezed into the reflex corner of a face): per chart with flipped
- * triangles, a patch of 5 vertex rings around them — in every chart it reaches, each vertex moving along the
- * axes that no chart fixes — is laid out again by the foldover-free map of Garanzha et al. 2021 (the map from
- * the input triangles, flattened, minimizing a regularized distortion while its ε shrinks, by L-BFGS), each
- * triangle in its own chart's plane, the patch's outline fixed; kept when the flipped triangles decrease. The ε
- * stages stop after 20 without fewer inverted triangles (an outline may admit no unfolded layout), and a patch
- * laid out in vain is not tried again on unchanged triangles and coordinates.
+ * For what single moves cannot unfold (a fan squeezed into the reflex corner of a face): the triangles within 5
+ * vertex rings of the flipped ones, in whatever charts, split into patches that share no vertex; each patch —
+ * every vertex moving along the axes that no chart fixes — is laid out again by the foldover-free map of
+ * Garanzha et al. 2021 (the map from the input triangles, flattened, minimizing a regularized distortion while
+ * its ε shrinks, by L-BFGS), each triangle in its own chart's plane, the patch's outline fixed; kept when its
+ * flipped triangles decrease. The ε stages stop after 20 without fewer inverted triangles (an outline may admit
+ * no unfolded layout). Patches share no vertex, so their layouts are independent: they run in parallel
+ * (Parallel.h), with the same result as one after the other. Two rounds, the second on what the first left.
+ * @param cache layouts of earlier calls: a patch with the same triangles, labels and coordinates as one laid out
+ * before takes that layout again without solving (callers that try many labelings which differ only locally
+ * would otherwise lay out every unchanged patch again); may be null.
  * @return the number of flipped triangles left.
  */
 int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, const std::vector<int>& labels,
-  double flipThreshold, std::vector<Vec3>& coordinates);
+  double flipThreshold, std::vector<Vec3>& coordinates, PatchLayoutCache* cache = nullptr);
 
 } // namespace polycubehex
 

@@ -1,7 +1,14 @@
 // PolycubeUntangling: a vertex dragged out of its star's kernel comes back inside it along its free axes only,
-// inside a chart (two free axes) and on a polycube edge (one), and a corner (no free axis) never moves.
+// inside a chart (two free axes) and on a polycube edge (one), and a corner (no free axis) never moves. The
+// patch layouts unfold two folds far apart as two patches, in the chart's plane, the same with or without a
+// cache, and a second call reuses the cached layouts. ParallelFor runs every task once and passes exceptions on.
+#include "Parallel.h"
 #include "PolycubeUntangling.h"
 #include "TestHarness.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
 
 using namespace polycubehex;
 
@@ -43,8 +50,92 @@ int Flipped(const TriangleMesh& mesh, const std::vector<int>& labels, const std:
 }
 } // namespace
 
+// An n × n grid of unit quads on the +Z face z = 0.
+void FlatChart(int n, TriangleMesh& mesh, std::vector<int>& labels)
+{
+  auto id = [n](int i, int j) { return i * (n + 1) + j; };
+  for (int i = 0; i <= n; ++i)
+  {
+    for (int j = 0; j <= n; ++j)
+    {
+      mesh.Points.push_back({ double(i), double(j), 0.0 });
+    }
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      mesh.Triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+      mesh.Triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+      labels.push_back(4);
+      labels.push_back(4);
+    }
+  }
+}
+
+void TestPatches()
+{
+  const int n = 30;
+  TriangleMesh mesh;
+  std::vector<int> labels;
+  FlatChart(n, mesh, labels);
+  const MeshTopology topology(mesh);
+  // Two folds 17 vertex rings apart, each a vertex dragged over two of its neighbours.
+  std::vector<Vec3> folded = mesh.Points;
+  folded[6 * (n + 1) + 6] = { 8.4, 7.3, 0.0 };
+  folded[23 * (n + 1) + 23] = { 21.2, 21.6, 0.0 };
+  const int before = Flipped(mesh, labels, folded);
+  CHECK(before > 0);
+
+  std::vector<Vec3> plain = folded;
+  CHECK_EQUAL(UntanglePatches(mesh, topology, labels, 0.0, plain), 0);
+  CHECK_EQUAL(Flipped(mesh, labels, plain), 0);
+  bool inPlane = true;
+  for (const Vec3& p : plain)
+  {
+    inPlane = inPlane && p[2] == 0.0;
+  }
+  CHECK(inPlane);
+  // The outline of each patch stays: the grid's border is far from both folds.
+  CHECK(plain[0] == folded[0] && plain[n] == folded[n] && plain[n * (n + 1) + n] == folded[n * (n + 1) + n]);
+
+  PatchLayoutCache cache;
+  std::vector<Vec3> cached = folded;
+  CHECK_EQUAL(UntanglePatches(mesh, topology, labels, 0.0, cached, &cache), 0);
+  CHECK_EQUAL(static_cast<int>(cache.Layouts.size()), 2); // one patch per fold
+  CHECK(cached == plain);
+  std::vector<Vec3> again = folded;
+  CHECK_EQUAL(UntanglePatches(mesh, topology, labels, 0.0, again, &cache), 0);
+  CHECK_EQUAL(static_cast<int>(cache.Layouts.size()), 2); // nothing laid out anew
+  CHECK(again == plain);
+}
+
+void TestParallelFor()
+{
+  std::vector<int> runs(1000, 0);
+  polycubehex::ParallelFor(1000, [&](int i) { ++runs[i]; });
+  CHECK(std::all_of(runs.begin(), runs.end(), [](int r) { return r == 1; }));
+  bool thrown = false;
+  try
+  {
+    polycubehex::ParallelFor(100, [](int i) {
+      if (i == 37)
+      {
+        throw std::runtime_error("task 37");
+      }
+    });
+  }
+  catch (const std::runtime_error& e)
+  {
+    thrown = std::string(e.what()) == "task 37";
+  }
+  CHECK(thrown);
+}
+
 int main()
 {
+  TestPatches();
+  TestParallelFor();
   TriangleMesh mesh;
   std::vector<int> labels;
   BentStrip(4, mesh, labels);

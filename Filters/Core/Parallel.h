@@ -1,0 +1,71 @@
+/**
+ * @file Parallel.h
+ * @brief Independent tasks on the machine's cores (std::thread; the core stays free of VTK's SMP back ends).
+ *
+ * Determinism is the caller's: each task must write only its own results, so that the outcome does not depend
+ * on which thread ran it or when.
+ */
+#ifndef PolycubeHex_Parallel_h
+#define PolycubeHex_Parallel_h
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <thread>
+#include <vector>
+
+namespace polycubehex
+{
+
+/// Calls task(i) for i in [0, n), on up to std::thread::hardware_concurrency() threads, and rethrows the first
+/// exception a task threw once all have finished.
+template <typename Task>
+void ParallelFor(int n, const Task& task)
+{
+  const int threads = std::min<int>(n, std::max(1u, std::thread::hardware_concurrency()));
+  if (threads <= 1)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      task(i);
+    }
+    return;
+  }
+  std::atomic<int> next(0);
+  std::vector<std::exception_ptr> errors(threads);
+  auto work = [&](int worker) {
+    try
+    {
+      for (int i = next++; i < n; i = next++)
+      {
+        task(i);
+      }
+    }
+    catch (...)
+    {
+      errors[worker] = std::current_exception();
+      next = n;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int worker = 1; worker < threads; ++worker)
+  {
+    pool.emplace_back(work, worker);
+  }
+  work(0);
+  for (std::thread& thread : pool)
+  {
+    thread.join();
+  }
+  for (const std::exception_ptr& error : errors)
+  {
+    if (error)
+    {
+      std::rethrow_exception(error);
+    }
+  }
+}
+
+} // namespace polycubehex
+
+#endif
