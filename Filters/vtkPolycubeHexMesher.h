@@ -68,7 +68,7 @@ public:
   ///@{
   /**
    * Rounds of gradient ascent on the scaled Jacobian of the worst hexes (it stops early when no move helps),
-   * also run after each relaxation round (the worst hexes and their neighbours moved together). Default 100.
+   * also run after each relaxation round (all the hexes moved together, boundary vertices sliding on the input). Default 100.
    */
   vtkSetClampMacro(OptimizationIterations, int, 0, 10000);
   vtkGetMacro(OptimizationIterations, int);

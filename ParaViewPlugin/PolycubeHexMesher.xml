@@ -58,7 +58,7 @@
         <IntRangeDomain name="range" min="0" max="10000"/>
         <Documentation>
           Rounds of gradient ascent on the scaled Jacobian of the worst hexes; stops early when no move helps.
-          Also run after each relaxation round, in which the worst hexes and their neighbours move together.
+          Also run after each relaxation round, in which all the hexes move together, boundary vertices sliding on the input.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ProjectToSurface" command="SetProjectToSurface" number_of_elements="1" default_values="1">

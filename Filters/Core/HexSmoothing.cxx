@@ -24,7 +24,11 @@ constexpr double SoftMinimumSharpness = 20.0;
 // corner at 0 beats one at −0.5) and leave a hex no later move can open. A move may not shorten an edge below
 // this fraction of its length before the smoothing, unless the edge was shorter still.
 constexpr double CollapseFraction = 0.2;
-// Relaxation rounds at most (each stops the next when it did not raise the minimum).
+// Relaxation rounds at most (each stops the next when it did not raise the minimum). Every hex is in them, boundary
+// vertices sliding: relaxing only the hexes below the QualityThreshold and two rings around them left the
+// boundary layers' distortion in place (measured, those rings against every hex: fertility's mean 0.782 → 0.813,
+// the rocker arm's 0.784 → 0.791, hepta's 0.912 → 0.937; the boundary hexes and two rings: 0.805, 0.780, 0.932).
+// The cost grows with the whole mesh: the torus at 63k hexes took 16 s, now 53.
 constexpr int MaxRelaxRounds = 8;
 // Before that, for the mean (when no hex is inverted): the hexes below MeanRelaxQuality, interior vertices
 // only, kept if the mean rises; the minimum may fall, the rounds above raise it again. (Measured: sliding the
@@ -327,13 +331,13 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
     }
     return inverted;
   };
-  // The hexes below `threshold` and two rings around them relaxed together (HexUntangling.h: an energy of every
-  // hex's distortion, where the max-min climb sees one hex at a time). For the minimum, then climbed again and
+  // Hexes relaxed together (HexUntangling.h: an energy of every hex's distortion, where the max-min climb sees
+  // one hex at a time). For the minimum: every hex of the mesh, then climbed again and
   // kept while the minimum rises with no more hexes inverted; boundary vertices slide on the input in their
   // tangent plane, crease ones too and off their crease line (measured: held on it, the fertility's minimum
   // fell from 0.14 to 0.003, the rocker arm's from 0.47 to 0.22), but for the polycube corners on a crease,
-  // which hold the shape's sharp corners. For the mean (`forMean`): interior vertices only, kept while the mean
-  // rises.
+  // which hold the shape's sharp corners. For the mean (`forMean`): the hexes below MeanRelaxQuality and two
+  // rings around them, interior vertices only, kept while the mean rises.
   auto meanQuality = [&]() {
     double sum = 0.0;
     for (int h = 0; h < mesh.NumberOfHexes(); ++h)
@@ -342,7 +346,7 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
     }
     return sum / std::max(1, mesh.NumberOfHexes());
   };
-  auto relax = [&](double threshold, bool forMean, int rounds, int progressOffset) {
+  auto relax = [&](bool forMean, int rounds, int progressOffset) {
     for (int round = 0; round < rounds; ++round)
     {
       double minimumBefore = 0.0;
@@ -374,7 +378,12 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
       const SurfaceProjector projector = [&](int v, const Vec3& p) {
         return Evaluate(input, ProjectNear(input, topology, p, surface[v].Triangle));
       };
-      if (RelaxHexes(mesh, fixed, planes, projector, threshold, 2, forMean ? MeanRelaxStages : 2) == 0)
+      std::vector<char> seeds(mesh.NumberOfHexes(), 1);
+      for (int h = 0; forMean && h < mesh.NumberOfHexes(); ++h)
+      {
+        seeds[h] = HexScaledJacobian(mesh, h) < MeanRelaxQuality ? 1 : 0;
+      }
+      if (RelaxHexes(mesh, seeds, fixed, planes, projector, 2, forMean ? MeanRelaxStages : 2) == 0)
       {
         break;
       }
@@ -418,8 +427,8 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
     UntangleHexes(mesh, boundary);
     optimize(true);
   }
-  relax(MeanRelaxQuality, true, MaxMeanRelaxRounds, 0);
-  relax(parameters.QualityThreshold, false, MaxRelaxRounds, MaxMeanRelaxRounds);
+  relax(true, MaxMeanRelaxRounds, 0);
+  relax(false, MaxRelaxRounds, MaxMeanRelaxRounds);
   ReportProgress(progress, 1.0);
   return kept;
 }

@@ -1,6 +1,7 @@
 #include "HexUntangling.h"
 
 #include "LBFGS.h"
+#include "Parallel.h"
 
 #include <Eigen/Dense>
 
@@ -51,6 +52,42 @@ const SampleTable& Samples()
   return table;
 }
 
+// The same table without its zeros, in vertex order (a corner's edge uses 2 of the 8 vertices): the energy's
+// inner loop, a third of the dense products, with the same sums.
+struct SparseSampleTable
+{
+  struct Term
+  {
+    int Vertex;
+    double Coefficient;
+  };
+  Term Terms[HexJacobianSamples][3][8];
+  int Count[HexJacobianSamples][3] = {};
+  SparseSampleTable()
+  {
+    const SampleTable& dense = Samples();
+    for (int s = 0; s < HexJacobianSamples; ++s)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        for (int v = 0; v < 8; ++v)
+        {
+          if (dense.Coefficients[s][k][v] != 0.0)
+          {
+            this->Terms[s][k][this->Count[s][k]++] = { v, dense.Coefficients[s][k][v] };
+          }
+        }
+      }
+    }
+  }
+};
+
+const SparseSampleTable& SparseSamples()
+{
+  static const SparseSampleTable table;
+  return table;
+}
+
 struct HexProblem
 {
   const HexMesh* Mesh = nullptr;
@@ -94,86 +131,155 @@ struct HexProblem
     return Eigen::Vector3d(z[u], z[u + 1], z[u + 2]);
   }
 
-  double Energy(const Eigen::VectorXd& z, Eigen::VectorXd* gradient, double* minimumDeterminant = nullptr) const
+  // Per free point, the (region hex, corner) pairs where it appears, in hex order: the gradient is gathered
+  // per point from per-hex parts, so that hexes can be evaluated in parallel with sums in a fixed order.
+  std::vector<int> IncidenceOffsets;
+  std::vector<int> Incidences; // 8 * region hex + corner
+
+  void BuildIncidences()
   {
-    const SampleTable& table = Samples();
-    if (gradient)
+    std::vector<int> count(this->Free.size() + 1, 0);
+    for (size_t i = 0; i < this->Hexes.size(); ++i)
     {
-      gradient->setZero(z.size());
+      for (int v : this->Mesh->Hexes[this->Hexes[i]])
+      {
+        if (this->FreeIndex[v] >= 0)
+        {
+          ++count[this->FreeIndex[v] + 1];
+        }
+      }
     }
-    // Each free point once (a projection costs more than a look-up).
-    std::vector<Eigen::Vector3d> moved(this->Free.size());
     for (size_t k = 0; k < this->Free.size(); ++k)
     {
-      moved[k] = this->Point(z, this->Free[k]);
+      count[k + 1] += count[k];
     }
-    double energy = 0.0, worst = std::numeric_limits<double>::infinity();
+    this->IncidenceOffsets = count;
+    this->Incidences.assign(count.back(), -1);
     for (size_t i = 0; i < this->Hexes.size(); ++i)
     {
       const Hex& hex = this->Mesh->Hexes[this->Hexes[i]];
-      Eigen::Vector3d p[8];
-      for (int v = 0; v < 8; ++v)
+      for (int c = 0; c < 8; ++c)
       {
-        const int u = this->Unknown[hex[v]];
-        p[v] = u >= 0 ? moved[this->FreeIndex[hex[v]]] : this->Position(hex[v]);
+        if (this->FreeIndex[hex[c]] >= 0)
+        {
+          this->Incidences[count[this->FreeIndex[hex[c]]]++] = 8 * static_cast<int>(i) + c;
+        }
       }
-      for (int s = 0; s < HexJacobianSamples; ++s)
+    }
+  }
+
+  double Energy(const Eigen::VectorXd& z, Eigen::VectorXd* gradient, double* minimumDeterminant = nullptr) const
+  {
+    const SparseSampleTable& table = SparseSamples();
+    const int nh = static_cast<int>(this->Hexes.size());
+    const int nf = static_cast<int>(this->Free.size());
+    // Each free point once (a projection costs more than a look-up).
+    std::vector<Eigen::Vector3d> moved(nf);
+    ParallelFor(Chunks(nf), [&](int chunk) {
+      for (int k = chunk * ChunkSize; k < std::min(nf, (chunk + 1) * ChunkSize); ++k)
       {
-        Eigen::Matrix3d j = Eigen::Matrix3d::Zero();
-        for (int k = 0; k < 3; ++k)
-        {
-          for (int v = 0; v < 8; ++v)
-          {
-            j.col(k) += table.Coefficients[s][k][v] * p[v];
-          }
-        }
-        j *= this->InverseScale[i];
-        const double d = j.determinant();
-        worst = std::min(worst, d);
-        const double root = std::sqrt(this->Epsilon * this->Epsilon + d * d);
-        const double chi = 0.5 * (d + root);
-        const double chiPrime = 0.5 * (1.0 + d / root);
-        const double trace = j.squaredNorm();
-        const double chiTwoThirds = std::cbrt(chi * chi);
-        const double shape = trace / chiTwoThirds;
-        const double volume = (d * d + 1.0) / chi;
-        energy += shape + volume;
-        if (!gradient)
-        {
-          continue;
-        }
-        Eigen::Matrix3d cofactor;
-        cofactor.col(0) = j.col(1).cross(j.col(2));
-        cofactor.col(1) = j.col(2).cross(j.col(0));
-        cofactor.col(2) = j.col(0).cross(j.col(1));
-        const Eigen::Matrix3d dj = 2.0 * j / chiTwoThirds -
-          (2.0 / 3.0) * shape / chi * chiPrime * cofactor + (2.0 * d / chi - volume / chi * chiPrime) * cofactor;
+        moved[k] = this->Point(z, this->Free[k]);
+      }
+    });
+    // Per hex, its energy and the gradient at its 8 corners; chunks of hexes in parallel.
+    std::vector<double> energies(nh), worsts(nh);
+    std::vector<Eigen::Vector3d> parts(gradient ? 8 * static_cast<size_t>(nh) : 0);
+    ParallelFor(Chunks(nh), [&](int chunk) {
+      for (int i = chunk * ChunkSize; i < std::min(nh, (chunk + 1) * ChunkSize); ++i)
+      {
+        const Hex& hex = this->Mesh->Hexes[this->Hexes[i]];
+        Eigen::Vector3d p[8];
         for (int v = 0; v < 8; ++v)
         {
           const int u = this->Unknown[hex[v]];
-          if (u < 0)
+          p[v] = u >= 0 ? moved[this->FreeIndex[hex[v]]] : this->Position(hex[v]);
+        }
+        Eigen::Vector3d* corner = gradient ? &parts[8 * static_cast<size_t>(i)] : nullptr;
+        if (corner)
+        {
+          for (int v = 0; v < 8; ++v)
           {
-            continue;
-          }
-          Eigen::Vector3d g = Eigen::Vector3d::Zero();
-          for (int k = 0; k < 3; ++k)
-          {
-            g += table.Coefficients[s][k][v] * dj.col(k);
-          }
-          g *= this->InverseScale[i];
-          if (this->Slides(hex[v]))
-          {
-            const SlidingPlane& plane = (*this->Planes)[hex[v]];
-            (*gradient)[u] += g.dot(Eigen::Vector3d(plane.Tangents[0].data()));
-            (*gradient)[u + 1] += g.dot(Eigen::Vector3d(plane.Tangents[1].data()));
-            continue;
-          }
-          for (int c = 0; c < 3; ++c)
-          {
-            (*gradient)[u + c] += g[c];
+            corner[v].setZero();
           }
         }
+        double energy = 0.0, worst = std::numeric_limits<double>::infinity();
+        for (int s = 0; s < HexJacobianSamples; ++s)
+        {
+          Eigen::Matrix3d j = Eigen::Matrix3d::Zero();
+          for (int k = 0; k < 3; ++k)
+          {
+            for (int t = 0; t < table.Count[s][k]; ++t)
+            {
+              j.col(k) += table.Terms[s][k][t].Coefficient * p[table.Terms[s][k][t].Vertex];
+            }
+          }
+          j *= this->InverseScale[i];
+          const double d = j.determinant();
+          worst = std::min(worst, d);
+          const double root = std::sqrt(this->Epsilon * this->Epsilon + d * d);
+          const double chi = 0.5 * (d + root);
+          const double chiPrime = 0.5 * (1.0 + d / root);
+          const double trace = j.squaredNorm();
+          const double chiTwoThirds = std::cbrt(chi * chi);
+          const double shape = trace / chiTwoThirds;
+          const double volume = (d * d + 1.0) / chi;
+          energy += shape + volume;
+          if (!corner)
+          {
+            continue;
+          }
+          Eigen::Matrix3d cofactor;
+          cofactor.col(0) = j.col(1).cross(j.col(2));
+          cofactor.col(1) = j.col(2).cross(j.col(0));
+          cofactor.col(2) = j.col(0).cross(j.col(1));
+          const Eigen::Matrix3d dj = (2.0 * j / chiTwoThirds -
+            (2.0 / 3.0) * shape / chi * chiPrime * cofactor + (2.0 * d / chi - volume / chi * chiPrime) * cofactor) *
+            this->InverseScale[i];
+          for (int k = 0; k < 3; ++k)
+          {
+            for (int t = 0; t < table.Count[s][k]; ++t)
+            {
+              corner[table.Terms[s][k][t].Vertex] += table.Terms[s][k][t].Coefficient * dj.col(k);
+            }
+          }
+        }
+        energies[i] = energy;
+        worsts[i] = worst;
       }
+    });
+    double energy = 0.0, worst = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < nh; ++i)
+    {
+      energy += energies[i];
+      worst = std::min(worst, worsts[i]);
+    }
+    if (gradient)
+    {
+      gradient->setZero(z.size());
+      ParallelFor(Chunks(nf), [&](int chunk) {
+        for (int k = chunk * ChunkSize; k < std::min(nf, (chunk + 1) * ChunkSize); ++k)
+        {
+          Eigen::Vector3d g = Eigen::Vector3d::Zero();
+          for (int n = this->IncidenceOffsets[k]; n < this->IncidenceOffsets[k + 1]; ++n)
+          {
+            g += parts[this->Incidences[n]];
+          }
+          const int v = this->Free[k], u = this->Unknown[v];
+          if (this->Slides(v))
+          {
+            const SlidingPlane& plane = (*this->Planes)[v];
+            (*gradient)[u] = g.dot(Eigen::Vector3d(plane.Tangents[0].data()));
+            (*gradient)[u + 1] = g.dot(Eigen::Vector3d(plane.Tangents[1].data()));
+          }
+          else
+          {
+            for (int c = 0; c < 3; ++c)
+            {
+              (*gradient)[u + c] = g[c];
+            }
+          }
+        }
+      });
     }
     if (minimumDeterminant)
     {
@@ -181,6 +287,10 @@ struct HexProblem
     }
     return energy;
   }
+
+  // Work split into fixed-size chunks (not one per thread), so that the result does not depend on the cores.
+  static constexpr int ChunkSize = 512;
+  static int Chunks(int n) { return (n + ChunkSize - 1) / ChunkSize; }
 };
 
 // The region: `rings` rings of hexes around the seeds; its free vertices are the non-fixed ones all of whose
@@ -258,6 +368,7 @@ int MinimizeAround(HexMesh& mesh, const std::vector<char>& seeds, const std::vec
   {
     return 0;
   }
+  problem.BuildIncidences();
   Eigen::VectorXd z = Eigen::VectorXd::Zero(unknowns);
   for (int v = 0; v < np; ++v)
   {
@@ -333,17 +444,12 @@ int UntangleHexes(HexMesh& mesh, const std::vector<char>& fixed, int rings)
   return after;
 }
 
-int RelaxHexes(HexMesh& mesh, const std::vector<char>& fixed, const std::vector<SlidingPlane>& planes,
-  const SurfaceProjector& projector, double quality, int rings, int stages)
+int RelaxHexes(HexMesh& mesh, const std::vector<char>& seeds, const std::vector<char>& fixed,
+  const std::vector<SlidingPlane>& planes, const SurfaceProjector& projector, int rings, int stages)
 {
-  std::vector<char> seeds(mesh.NumberOfHexes(), 0);
-  bool any = false;
-  for (int h = 0; h < mesh.NumberOfHexes(); ++h)
-  {
-    seeds[h] = HexScaledJacobian(mesh, h) < quality ? 1 : 0;
-    any = any || seeds[h];
-  }
-  return any ? MinimizeAround(mesh, seeds, fixed, &planes, &projector, rings, stages) : 0;
+  return std::find(seeds.begin(), seeds.end(), 1) != seeds.end()
+    ? MinimizeAround(mesh, seeds, fixed, &planes, &projector, rings, stages)
+    : 0;
 }
 
 } // namespace polycubehex

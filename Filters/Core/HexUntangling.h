@@ -45,14 +45,15 @@ struct SlidingPlane
 using SurfaceProjector = std::function<Vec3(int v, const Vec3& p)>;
 
 /**
- * Relaxes the hexes below a scaled Jacobian `quality` and `rings` rings around them with the same energy (which
- * weighs every hex's distortion, not only the worst's), unfolding first, then `stages` more ε stages (100 L-BFGS steps each). Vertices with
- * planes[v].Slides move in their plane only; each evaluation puts them where `projector` says (the gradient
- * treats the projection as the identity, the line search sees the true energy); the caller decides whether to
- * keep the result (nothing here guarantees the minimum rises). Returns the number of vertices that moved.
+ * Relaxes the hexes with seeds[h] set and `rings` rings around them with the same energy (which weighs every
+ * hex's distortion, not only the worst's), unfolding first, then `stages` more ε stages (100 L-BFGS steps
+ * each). Vertices with planes[v].Slides move in their plane only; each evaluation puts them where `projector`
+ * says (the gradient treats the projection as the identity, the line search sees the true energy); the caller
+ * decides whether to keep the result (nothing here guarantees the minimum rises). Returns the number of
+ * vertices that moved.
  */
-int RelaxHexes(HexMesh& mesh, const std::vector<char>& fixed, const std::vector<SlidingPlane>& planes,
-  const SurfaceProjector& projector, double quality, int rings = 2, int stages = 2);
+int RelaxHexes(HexMesh& mesh, const std::vector<char>& seeds, const std::vector<char>& fixed,
+  const std::vector<SlidingPlane>& planes, const SurfaceProjector& projector, int rings = 2, int stages = 2);
 
 } // namespace polycubehex
 

@@ -30,10 +30,7 @@ int main(int argc, char* argv[])
     const char* KnownFailure;
   } models[] = { { "bunny_igl.obj", 0.0, 0.0, nullptr }, { "bust_hexgen.obj", 0.0, 0.0, nullptr },
     { "eight.obj", 0.0, 0.0, nullptr },
-    { "fertility_hexgen.obj", 0.202, 0.798,
-      "minimum and mean scaled Jacobian below the authors' 0.202 / 0.798: the polycube squeezes the model's "
-      "thickness (0.277 to 0.075) and stretches a strip by its base about 13:1, where the boundary quads cross "
-      "a crease of the input" },
+    { "fertility_hexgen.obj", 0.202, 0.798, nullptr },
     { "hepta_hexgen.obj", 0.242, 0.897, nullptr },
     { "rockerarm_hexgen.obj", 0.101, 0.817,
       "mean scaled Jacobian below the authors' 0.817: 36 polycube corners against their 140 leave the arm's "
