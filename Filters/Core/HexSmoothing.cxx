@@ -24,12 +24,15 @@ constexpr double SoftMinimumSharpness = 20.0;
 // corner at 0 beats one at −0.5) and leave a hex no later move can open. A move may not shorten an edge below
 // this fraction of its length before the smoothing, unless the edge was shorter still.
 constexpr double CollapseFraction = 0.2;
-// Relaxation rounds at most (each stops the next when it did not raise the minimum). Every hex is in them, boundary
-// vertices sliding: relaxing only the hexes below the QualityThreshold and two rings around them left the
-// boundary layers' distortion in place (measured, those rings against every hex: fertility's mean 0.782 → 0.813,
-// the rocker arm's 0.784 → 0.791, hepta's 0.912 → 0.937; the boundary hexes and two rings: 0.805, 0.780, 0.932).
-// The cost grows with the whole mesh: the torus at 63k hexes took 16 s, now 53.
+// Relaxation rounds at most (each stops the next when it did not raise the minimum).
 constexpr int MaxRelaxRounds = 8;
+// They relax the hexes below the QualityThreshold, the hexes on the boundary and BoundaryRelaxRings rings around
+// both, boundary vertices sliding: the boundary layers are where the mapping distorts, deeper hexes are the
+// grid's cubes. Measured against the hexes below 0.6 and two rings (session 4): fertility's mean 0.783 → 0.805,
+// the rocker arm's 0.784 → 0.790, hepta's 0.912 → 0.929. With 2 rings instead of 4: 0.805, 0.780, 0.932; with
+// every hex of the mesh, what 4 rings give on those meshes, but the torus at 63k hexes took 52 s (4 rings: 42 s;
+// session 4: 16 s) and at 435k hexes more than 20 minutes.
+constexpr int BoundaryRelaxRings = 4;
 // Before that, for the mean (when no hex is inverted): the hexes below MeanRelaxQuality, interior vertices
 // only, kept if the mean rises; the minimum may fall, the rounds above raise it again. (Measured: sliding the
 // boundary for the mean took the L-block's Hausdorff distance past 1%; the max-min climb after the round
@@ -332,7 +335,7 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
     return inverted;
   };
   // Hexes relaxed together (HexUntangling.h: an energy of every hex's distortion, where the max-min climb sees
-  // one hex at a time). For the minimum: every hex of the mesh, then climbed again and
+  // one hex at a time). For the minimum: the boundary layers and the bad hexes (BoundaryRelaxRings), then climbed again and
   // kept while the minimum rises with no more hexes inverted; boundary vertices slide on the input in their
   // tangent plane, crease ones too and off their crease line (measured: held on it, the fertility's minimum
   // fell from 0.14 to 0.003, the rocker arm's from 0.47 to 0.22), but for the polycube corners on a crease,
@@ -378,12 +381,18 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
       const SurfaceProjector projector = [&](int v, const Vec3& p) {
         return Evaluate(input, ProjectNear(input, topology, p, surface[v].Triangle));
       };
-      std::vector<char> seeds(mesh.NumberOfHexes(), 1);
-      for (int h = 0; forMean && h < mesh.NumberOfHexes(); ++h)
+      std::vector<char> seeds(mesh.NumberOfHexes(), 0);
+      for (int h = 0; h < mesh.NumberOfHexes(); ++h)
       {
-        seeds[h] = HexScaledJacobian(mesh, h) < MeanRelaxQuality ? 1 : 0;
+        const double quality = HexScaledJacobian(mesh, h);
+        seeds[h] = quality < (forMean ? MeanRelaxQuality : parameters.QualityThreshold) ? 1 : 0;
+        for (int k = 0; !forMean && k < 8 && !seeds[h]; ++k)
+        {
+          seeds[h] = boundary[mesh.Hexes[h][k]];
+        }
       }
-      if (RelaxHexes(mesh, seeds, fixed, planes, projector, 2, forMean ? MeanRelaxStages : 2) == 0)
+      if (RelaxHexes(mesh, seeds, fixed, planes, projector, forMean ? 2 : BoundaryRelaxRings,
+            forMean ? MeanRelaxStages : 2) == 0)
       {
         break;
       }
