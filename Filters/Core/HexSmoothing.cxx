@@ -33,6 +33,9 @@ constexpr int MaxRelaxRounds = 8;
 // every hex of the mesh, what 4 rings give on those meshes, but the torus at 63k hexes took 52 s (4 rings: 42 s;
 // session 4: 16 s) and at 435k hexes more than 20 minutes.
 constexpr int BoundaryRelaxRings = 4;
+// A round that raised the minimum by less than this is the last (kept): at scale the rounds go on for thousandths
+// (the torus at 63k hexes: 38 → 30 s, the same minimum and mean; the real models stop before it anyway).
+constexpr double MinRelaxGain = 0.01;
 // Before that, for the mean (when no hex is inverted): the hexes below MeanRelaxQuality, interior vertices
 // only, kept if the mean rises; the minimum may fall, the rounds above raise it again. (Measured: sliding the
 // boundary for the mean took the L-block's Hausdorff distance past 1%; the max-min climb after the round
@@ -419,6 +422,10 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
         mesh.Points = points;
         map.Surface = surface;
         break;
+      }
+      if (!forMean && invertedAfter == 0 && minimumAfter - minimumBefore < MinRelaxGain)
+      {
+        break; // kept, but another round would gain less still
       }
     }
   };
