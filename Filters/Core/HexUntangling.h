@@ -11,7 +11,9 @@
  * scaled Jacobian looks), with J the sample's three edge vectors over the hex's initial mean edge length,
  * D = det J and χ(D) = (D + sqrt(ε² + D²)) / 2, the energy tr(JᵀJ) / χ(D)^(2/3) + (D² + 1) / χ(D), by L-BFGS
  * while ε shrinks (once every sample is unfolded, ε = 1e-10: χ(D) = D to rounding, a true barrier). UntangleHexes
- * keeps its result only when fewer hexes are inverted; RelaxHexes leaves that choice to its caller.
+ * keeps its result only when fewer hexes are inverted; RelaxHexes leaves that choice to its caller. The energy's
+ * hexes (and the sliding vertices' projections) are evaluated in parallel (Parallel.h), in chunks of a fixed
+ * size with the gradient gathered per vertex in a fixed order, so the result does not depend on the cores.
  *
  * Preconditions: hexes in VTK_HEXAHEDRON order (HexMesh.h); `fixed` has one entry per point.
  */
