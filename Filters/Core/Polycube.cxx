@@ -217,13 +217,14 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
       if (s.FlippedTriangles > 0 && s.FlippedTriangles <= MaxPatchFlippedFraction * nt)
       {
         const double diagonal = BoundingBoxDiagonal(s.Coordinates);
-        s.FlippedTriangles = UntanglePatches(mesh, topology, labels, 1e-12 * diagonal * diagonal, s.Coordinates, &layouts);
+        s.FlippedTriangles =
+          UntanglePatches(mesh, topology, labels, 1e-12 * diagonal * diagonal, s.Coordinates, &layouts);
       }
     };
     ReportProgress(progress, 0.85);
     untangle(result.Labels, surface);
     ReportProgress(progress, 0.9);
-      // What is left sits on polycube edges that the fit shrank to almost nothing: those shorter than a quarter
+    // What is left sits on polycube edges that the fit shrank to almost nothing: those shorter than a quarter
     // of their label-space length get a stiff equation for half of it, and the fit and untangling run again.
     const std::vector<PolycubeEdgeCurve> curves = PolycubeEdgeCurves(mesh, topology, result.Labels, check.Charts, labelSpace);
     std::vector<EdgeLengthTarget> targets;
@@ -251,7 +252,7 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
       }
       surface = std::move(candidate);
     }
-      // The last few folds: the folded triangles and the triangles around them take, as a whole, one label of
+    // The last few folds: the folded triangles and the triangles around them take, as a whole, one label of
     // their neighbourhood (best normal fit first); kept when the labeling stays valid and folds less.
     const CompressedRows& vertexTriangles = topology.GetVertexTriangles();
     for (int trial = 0; trial < MaxRelabelTrials && surface.FlippedTriangles > 0 &&
