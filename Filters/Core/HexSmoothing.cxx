@@ -340,10 +340,9 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
   // Hexes relaxed together (HexUntangling.h: an energy of every hex's distortion, where the max-min climb sees
   // one hex at a time). For the minimum: the boundary layers and the bad hexes (BoundaryRelaxRings), then
   // climbed again and kept while the minimum rises (MinRelaxGain) with no more hexes inverted; boundary vertices
-  // slide on the input in their
-  // tangent plane, crease ones too and off their crease line (measured: held on it, the fertility's minimum
-  // fell from 0.14 to 0.003, the rocker arm's from 0.47 to 0.22), but for the polycube corners on a crease,
-  // which hold the shape's sharp corners. For the mean (`forMean`): the hexes below MeanRelaxQuality and two
+  // slide on the input in their tangent plane, crease ones too and off their crease line (measured: held on it,
+  // the fertility's minimum fell from 0.14 to 0.003, the rocker arm's from 0.47 to 0.22), but for the polycube
+  // corners on a crease, which hold the shape's sharp corners. For the mean (`forMean`): the hexes below MeanRelaxQuality and two
   // rings around them, interior vertices only, kept while the mean rises.
   auto meanQuality = [&]() {
     double sum = 0.0;

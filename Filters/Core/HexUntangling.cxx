@@ -20,41 +20,9 @@ constexpr int StallStages = 20;
 constexpr int IterationsPerStage = 100;
 
 // Each Jacobian sample of a hex is three edge vectors, each a combination of the 8 vertices: at a corner the
-// three edges leaving it (right-handed), at the centre the principal axes over 4 (Verdict's).
+// three edges leaving it (right-handed), at the centre the principal axes over 4 (Verdict's). Stored without
+// zeros, in vertex order (a corner's edge uses 2 of the 8 vertices): the energy's inner loop.
 struct SampleTable
-{
-  double Coefficients[HexJacobianSamples][3][8] = {};
-  SampleTable()
-  {
-    for (int c = 0; c < 8; ++c)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        this->Coefficients[c][k][HexCornerEdges[c][k]] += 1.0;
-        this->Coefficients[c][k][c] -= 1.0;
-      }
-    }
-    constexpr double axes[3][8] = { { -1, 1, 1, -1, -1, 1, 1, -1 }, { -1, -1, 1, 1, -1, -1, 1, 1 },
-      { -1, -1, -1, -1, 1, 1, 1, 1 } };
-    for (int k = 0; k < 3; ++k)
-    {
-      for (int v = 0; v < 8; ++v)
-      {
-        this->Coefficients[8][k][v] = axes[k][v] / 4.0;
-      }
-    }
-  }
-};
-
-const SampleTable& Samples()
-{
-  static const SampleTable table;
-  return table;
-}
-
-// The same table without its zeros, in vertex order (a corner's edge uses 2 of the 8 vertices): the energy's
-// inner loop, a third of the dense products, with the same sums.
-struct SparseSampleTable
 {
   struct Term
   {
@@ -63,18 +31,35 @@ struct SparseSampleTable
   };
   Term Terms[HexJacobianSamples][3][8];
   int Count[HexJacobianSamples][3] = {};
-  SparseSampleTable()
+  SampleTable()
   {
-    const SampleTable& dense = Samples();
+    double coefficients[HexJacobianSamples][3][8] = {};
+    for (int c = 0; c < 8; ++c)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        coefficients[c][k][HexCornerEdges[c][k]] += 1.0;
+        coefficients[c][k][c] -= 1.0;
+      }
+    }
+    constexpr double axes[3][8] = { { -1, 1, 1, -1, -1, 1, 1, -1 }, { -1, -1, 1, 1, -1, -1, 1, 1 },
+      { -1, -1, -1, -1, 1, 1, 1, 1 } };
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int v = 0; v < 8; ++v)
+      {
+        coefficients[8][k][v] = axes[k][v] / 4.0;
+      }
+    }
     for (int s = 0; s < HexJacobianSamples; ++s)
     {
       for (int k = 0; k < 3; ++k)
       {
         for (int v = 0; v < 8; ++v)
         {
-          if (dense.Coefficients[s][k][v] != 0.0)
+          if (coefficients[s][k][v] != 0.0)
           {
-            this->Terms[s][k][this->Count[s][k]++] = { v, dense.Coefficients[s][k][v] };
+            this->Terms[s][k][this->Count[s][k]++] = { v, coefficients[s][k][v] };
           }
         }
       }
@@ -82,9 +67,9 @@ struct SparseSampleTable
   }
 };
 
-const SparseSampleTable& SparseSamples()
+const SampleTable& Samples()
 {
-  static const SparseSampleTable table;
+  static const SampleTable table;
   return table;
 }
 
@@ -170,82 +155,74 @@ struct HexProblem
 
   double Energy(const Eigen::VectorXd& z, Eigen::VectorXd* gradient, double* minimumDeterminant = nullptr) const
   {
-    const SparseSampleTable& table = SparseSamples();
+    const SampleTable& table = Samples();
     const int nh = static_cast<int>(this->Hexes.size());
     const int nf = static_cast<int>(this->Free.size());
     // Each free point once (a projection costs more than a look-up).
     std::vector<Eigen::Vector3d> moved(nf);
-    ParallelFor(Chunks(nf), [&](int chunk) {
-      for (int k = chunk * ChunkSize; k < std::min(nf, (chunk + 1) * ChunkSize); ++k)
-      {
-        moved[k] = this->Point(z, this->Free[k]);
-      }
-    });
+    ParallelForChunks(nf, ChunkSize, [&](int k) { moved[k] = this->Point(z, this->Free[k]); });
     // Per hex, its energy and the gradient at its 8 corners; chunks of hexes in parallel.
     std::vector<double> energies(nh), worsts(nh);
     std::vector<Eigen::Vector3d> parts(gradient ? 8 * static_cast<size_t>(nh) : 0);
-    ParallelFor(Chunks(nh), [&](int chunk) {
-      for (int i = chunk * ChunkSize; i < std::min(nh, (chunk + 1) * ChunkSize); ++i)
+    ParallelForChunks(nh, ChunkSize, [&](int i) {
+      const Hex& hex = this->Mesh->Hexes[this->Hexes[i]];
+      Eigen::Vector3d p[8];
+      for (int v = 0; v < 8; ++v)
       {
-        const Hex& hex = this->Mesh->Hexes[this->Hexes[i]];
-        Eigen::Vector3d p[8];
+        const int u = this->Unknown[hex[v]];
+        p[v] = u >= 0 ? moved[this->FreeIndex[hex[v]]] : this->Position(hex[v]);
+      }
+      Eigen::Vector3d* corner = gradient ? &parts[8 * static_cast<size_t>(i)] : nullptr;
+      if (corner)
+      {
         for (int v = 0; v < 8; ++v)
         {
-          const int u = this->Unknown[hex[v]];
-          p[v] = u >= 0 ? moved[this->FreeIndex[hex[v]]] : this->Position(hex[v]);
+          corner[v].setZero();
         }
-        Eigen::Vector3d* corner = gradient ? &parts[8 * static_cast<size_t>(i)] : nullptr;
-        if (corner)
-        {
-          for (int v = 0; v < 8; ++v)
-          {
-            corner[v].setZero();
-          }
-        }
-        double energy = 0.0, worst = std::numeric_limits<double>::infinity();
-        for (int s = 0; s < HexJacobianSamples; ++s)
-        {
-          Eigen::Matrix3d j = Eigen::Matrix3d::Zero();
-          for (int k = 0; k < 3; ++k)
-          {
-            for (int t = 0; t < table.Count[s][k]; ++t)
-            {
-              j.col(k) += table.Terms[s][k][t].Coefficient * p[table.Terms[s][k][t].Vertex];
-            }
-          }
-          j *= this->InverseScale[i];
-          const double d = j.determinant();
-          worst = std::min(worst, d);
-          const double root = std::sqrt(this->Epsilon * this->Epsilon + d * d);
-          const double chi = 0.5 * (d + root);
-          const double chiPrime = 0.5 * (1.0 + d / root);
-          const double trace = j.squaredNorm();
-          const double chiTwoThirds = std::cbrt(chi * chi);
-          const double shape = trace / chiTwoThirds;
-          const double volume = (d * d + 1.0) / chi;
-          energy += shape + volume;
-          if (!corner)
-          {
-            continue;
-          }
-          Eigen::Matrix3d cofactor;
-          cofactor.col(0) = j.col(1).cross(j.col(2));
-          cofactor.col(1) = j.col(2).cross(j.col(0));
-          cofactor.col(2) = j.col(0).cross(j.col(1));
-          const Eigen::Matrix3d dj = (2.0 * j / chiTwoThirds -
-            (2.0 / 3.0) * shape / chi * chiPrime * cofactor + (2.0 * d / chi - volume / chi * chiPrime) * cofactor) *
-            this->InverseScale[i];
-          for (int k = 0; k < 3; ++k)
-          {
-            for (int t = 0; t < table.Count[s][k]; ++t)
-            {
-              corner[table.Terms[s][k][t].Vertex] += table.Terms[s][k][t].Coefficient * dj.col(k);
-            }
-          }
-        }
-        energies[i] = energy;
-        worsts[i] = worst;
       }
+      double energy = 0.0, worst = std::numeric_limits<double>::infinity();
+      for (int s = 0; s < HexJacobianSamples; ++s)
+      {
+        Eigen::Matrix3d j = Eigen::Matrix3d::Zero();
+        for (int k = 0; k < 3; ++k)
+        {
+          for (int t = 0; t < table.Count[s][k]; ++t)
+          {
+            j.col(k) += table.Terms[s][k][t].Coefficient * p[table.Terms[s][k][t].Vertex];
+          }
+        }
+        j *= this->InverseScale[i];
+        const double d = j.determinant();
+        worst = std::min(worst, d);
+        const double root = std::sqrt(this->Epsilon * this->Epsilon + d * d);
+        const double chi = 0.5 * (d + root);
+        const double chiPrime = 0.5 * (1.0 + d / root);
+        const double trace = j.squaredNorm();
+        const double chiTwoThirds = std::cbrt(chi * chi);
+        const double shape = trace / chiTwoThirds;
+        const double volume = (d * d + 1.0) / chi;
+        energy += shape + volume;
+        if (!corner)
+        {
+          continue;
+        }
+        Eigen::Matrix3d cofactor;
+        cofactor.col(0) = j.col(1).cross(j.col(2));
+        cofactor.col(1) = j.col(2).cross(j.col(0));
+        cofactor.col(2) = j.col(0).cross(j.col(1));
+        const Eigen::Matrix3d dj = (2.0 * j / chiTwoThirds -
+          (2.0 / 3.0) * shape / chi * chiPrime * cofactor + (2.0 * d / chi - volume / chi * chiPrime) * cofactor) *
+          this->InverseScale[i];
+        for (int k = 0; k < 3; ++k)
+        {
+          for (int t = 0; t < table.Count[s][k]; ++t)
+          {
+            corner[table.Terms[s][k][t].Vertex] += table.Terms[s][k][t].Coefficient * dj.col(k);
+          }
+        }
+      }
+      energies[i] = energy;
+      worsts[i] = worst;
     });
     double energy = 0.0, worst = std::numeric_limits<double>::infinity();
     for (int i = 0; i < nh; ++i)
@@ -256,27 +233,24 @@ struct HexProblem
     if (gradient)
     {
       gradient->setZero(z.size());
-      ParallelFor(Chunks(nf), [&](int chunk) {
-        for (int k = chunk * ChunkSize; k < std::min(nf, (chunk + 1) * ChunkSize); ++k)
+      ParallelForChunks(nf, ChunkSize, [&](int k) {
+        Eigen::Vector3d g = Eigen::Vector3d::Zero();
+        for (int n = this->IncidenceOffsets[k]; n < this->IncidenceOffsets[k + 1]; ++n)
         {
-          Eigen::Vector3d g = Eigen::Vector3d::Zero();
-          for (int n = this->IncidenceOffsets[k]; n < this->IncidenceOffsets[k + 1]; ++n)
+          g += parts[this->Incidences[n]];
+        }
+        const int v = this->Free[k], u = this->Unknown[v];
+        if (this->Slides(v))
+        {
+          const SlidingPlane& plane = (*this->Planes)[v];
+          (*gradient)[u] = g.dot(Eigen::Vector3d(plane.Tangents[0].data()));
+          (*gradient)[u + 1] = g.dot(Eigen::Vector3d(plane.Tangents[1].data()));
+        }
+        else
+        {
+          for (int c = 0; c < 3; ++c)
           {
-            g += parts[this->Incidences[n]];
-          }
-          const int v = this->Free[k], u = this->Unknown[v];
-          if (this->Slides(v))
-          {
-            const SlidingPlane& plane = (*this->Planes)[v];
-            (*gradient)[u] = g.dot(Eigen::Vector3d(plane.Tangents[0].data()));
-            (*gradient)[u + 1] = g.dot(Eigen::Vector3d(plane.Tangents[1].data()));
-          }
-          else
-          {
-            for (int c = 0; c < 3; ++c)
-            {
-              (*gradient)[u + c] = g[c];
-            }
+            (*gradient)[u + c] = g[c];
           }
         }
       });
@@ -288,9 +262,8 @@ struct HexProblem
     return energy;
   }
 
-  // Work split into fixed-size chunks (not one per thread), so that the result does not depend on the cores.
+  // Work split into fixed-size chunks (ParallelForChunks), so that the result does not depend on the cores.
   static constexpr int ChunkSize = 512;
-  static int Chunks(int n) { return (n + ChunkSize - 1) / ChunkSize; }
 };
 
 // The region: `rings` rings of hexes around the seeds; its free vertices are the non-fixed ones all of whose

@@ -66,6 +66,21 @@ void ParallelFor(int n, const Task& task)
   }
 }
 
+/// Calls task(i) for i in [0, n) in chunks of `chunkSize` consecutive indices, the chunks in parallel. The
+/// chunking depends on n only, not on the number of threads, so per-chunk partial results combined in chunk
+/// order are the same on any machine.
+template <typename Task>
+void ParallelForChunks(int n, int chunkSize, const Task& task)
+{
+  ParallelFor((n + chunkSize - 1) / chunkSize, [&](int chunk) {
+    const int end = std::min(n, (chunk + 1) * chunkSize);
+    for (int i = chunk * chunkSize; i < end; ++i)
+    {
+      task(i);
+    }
+  });
+}
+
 } // namespace polycubehex
 
 #endif

@@ -3,7 +3,6 @@
 #include "LBFGS.h"
 #include "Parallel.h"
 #include "PolycubeLabeling.h"
-#include "SegmentConnectivity.h"
 
 #include <Eigen/Dense>
 
@@ -187,7 +186,6 @@ struct PatchProblem
   }
 };
 
-int CountFlipped(const TriangleMesh& mesh, const std::vector<int>& labels, const std::vector<Vec3>& x, double threshold);
 } // namespace
 
 double SignedPolycubeArea(const TriangleMesh& mesh, const std::vector<int>& labels, const std::vector<Vec3>& x, int t)
