@@ -2,9 +2,8 @@
 // defaults, then vtkPolycubeHexMesher with its defaults): for each model hexes, min/mean scaled Jacobian,
 // inverted hexes, Hausdorff distance and seconds. Zero inverted hexes on every model with a valid polycube,
 // and a minimum and mean scaled Jacobian at least the authors' hand-assisted meshes' (fertility 0.202 / 0.798,
-// rockerarm 0.101 / 0.817, hepta 0.242 / 0.897). A model without a valid polycube is reported, not meshed. Skipped when the folder is absent.
-// A model listed with a known failure (the README and the open issue say why) is reported as such; should it
-// come to pass, the test fails until the entry is removed, so the list cannot go stale.
+// rockerarm 0.101 / 0.817, hepta 0.242 / 0.897). A model without a valid polycube is reported, not meshed.
+// Skipped when the folder is absent.
 #include "FilterTesting.h"
 #include "vtkGHBECVTPolycube.h"
 #include "vtkPolycubeHexMesher.h"
@@ -27,14 +26,9 @@ int main(int argc, char* argv[])
   {
     const char* File;
     double ReferenceMinimum, ReferenceMean; // the authors' published meshes; 0 when none
-    const char* KnownFailure;
-  } models[] = { { "bunny_igl.obj", 0.0, 0.0, nullptr }, { "bust_hexgen.obj", 0.0, 0.0, nullptr },
-    { "eight.obj", 0.0, 0.0, nullptr },
-    { "fertility_hexgen.obj", 0.202, 0.798, nullptr },
-    { "hepta_hexgen.obj", 0.242, 0.897, nullptr },
-    { "rockerarm_hexgen.obj", 0.101, 0.817,
-      "mean scaled Jacobian below the authors' 0.817: 36 polycube corners against their 140 leave the arm's "
-      "bent parts on few, sheared cells" } };
+  } models[] = { { "bunny_igl.obj", 0.0, 0.0 }, { "bust_hexgen.obj", 0.0, 0.0 }, { "eight.obj", 0.0, 0.0 },
+    { "fertility_hexgen.obj", 0.202, 0.798 }, { "hepta_hexgen.obj", 0.242, 0.897 },
+    { "rockerarm_hexgen.obj", 0.101, 0.817 } };
   int meshed = 0;
   for (const auto& model : models)
   {
@@ -66,14 +60,6 @@ int main(int argc, char* argv[])
       seconds);
     CHECK(mesh->GetNumberOfCells() > 0);
     ++meshed;
-    const bool passes = field("NumberOfInvertedCells") == 0.0 && field("MinScaledJacobian") >= model.ReferenceMinimum &&
-      field("MeanScaledJacobian") >= model.ReferenceMean;
-    if (model.KnownFailure)
-    {
-      std::printf("  KNOWN FAILURE (not counted): %s\n", model.KnownFailure);
-      CHECK(!passes); // it passes now: remove it from the known failures
-      continue;
-    }
     CHECK_EQUAL(field("NumberOfInvertedCells"), 0.0);
     CHECK(field("MinScaledJacobian") >= model.ReferenceMinimum);
     CHECK(field("MeanScaledJacobian") >= model.ReferenceMean);
