@@ -110,69 +110,96 @@ double ChebyshevCentre(const std::vector<Constraint>& constraints, int m, double
 // respect to the free coordinates.
 struct PatchProblem
 {
-  std::vector<int> Triangles;        // of the patch
-  std::vector<Eigen::Matrix2d> Inverse; // per patch triangle: inverse of its reference edge matrix
-  std::vector<double> Area;          // reference areas
-  // Per patch triangle and corner: the unknowns holding its in-plane coordinates (u, v) = (x_d1, s x_d2), -1
-  // where fixed, the fixed values, and the sign s of the triangle's label.
-  std::vector<std::array<int, 2>> Unknown[3];
-  std::vector<Eigen::Vector2d> Fixed[3];
-  std::vector<double> Sign;
+  struct Triangle
+  {
+    // Per corner, where its in-plane coordinates (u, v) = (x_d1, s x_d2) are read in the extended vector (the
+    // unknowns, then the fixed values): branch-free, this is the untangler's inner loop.
+    int Slot[3][2];
+    double Sign; // s, the sign of the triangle's label
+    Eigen::Matrix2d Inverse; // of its reference edge matrix
+    double Area; // reference area
+  };
+  std::vector<Triangle> Triangles;
+  std::vector<double> FixedValues;
   double Epsilon = 1.0;
+  mutable Eigen::VectorXd Extended, ExtendedGradient;
+
+  /// The slot of a fixed value.
+  int Fix(int unknowns, double value)
+  {
+    this->FixedValues.push_back(value);
+    return unknowns + static_cast<int>(this->FixedValues.size()) - 1;
+  }
+
+  /// The unknowns z followed by the fixed values.
+  const double* Extend(const Eigen::VectorXd& z) const
+  {
+    const Eigen::Index n = z.size();
+    this->Extended.resize(n + static_cast<Eigen::Index>(this->FixedValues.size()));
+    this->Extended.head(n) = z;
+    for (size_t i = 0; i < this->FixedValues.size(); ++i)
+    {
+      this->Extended[n + static_cast<Eigen::Index>(i)] = this->FixedValues[i];
+    }
+    return this->Extended.data();
+  }
+
+  static Eigen::Vector2d Corner(const double* extended, const Triangle& tri, int k)
+  {
+    return Eigen::Vector2d(extended[tri.Slot[k][0]], tri.Sign * extended[tri.Slot[k][1]]);
+  }
 
   double Energy(const Eigen::VectorXd& z, Eigen::VectorXd* gradient, double* minimumDeterminant = nullptr,
     int* inverted = nullptr) const
   {
-    int count = 0;
-    double energy = 0.0;
+    const Eigen::Index n = z.size();
+    const double* e = this->Extend(z);
     if (gradient)
     {
-      gradient->setZero(z.size());
+      this->ExtendedGradient.setZero(this->Extended.size());
     }
+    double* g = this->ExtendedGradient.data();
+    int count = 0;
+    double energy = 0.0;
     double worst = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < this->Triangles.size(); ++i)
+    for (const Triangle& tri : this->Triangles)
     {
       Eigen::Vector2d p[3];
       for (int k = 0; k < 3; ++k)
       {
-        const std::array<int, 2>& u = this->Unknown[k][i];
-        p[k] = Eigen::Vector2d(u[0] >= 0 ? z[u[0]] : this->Fixed[k][i][0],
-          u[1] >= 0 ? this->Sign[i] * z[u[1]] : this->Fixed[k][i][1]);
+        p[k] = Corner(e, tri, k);
       }
       Eigen::Matrix2d edges;
       edges.col(0) = p[1] - p[0];
       edges.col(1) = p[2] - p[0];
-      const Eigen::Matrix2d j = edges * this->Inverse[i];
+      const Eigen::Matrix2d j = edges * tri.Inverse;
       const double d = j.determinant();
       worst = std::min(worst, d);
       count += d <= 0.0 ? 1 : 0;
       const double root = std::sqrt(this->Epsilon * this->Epsilon + d * d);
       const double chi = 0.5 * (d + root);
-      const double chiPrime = 0.5 * (1.0 + d / root);
       const double numerator = j.squaredNorm() + d * d + 1.0;
-      energy += this->Area[i] * numerator / chi;
+      energy += tri.Area * numerator / chi;
       if (!gradient)
       {
         continue;
       }
+      const double chiPrime = 0.5 * (1.0 + d / root);
       Eigen::Matrix2d cofactor;
       cofactor << j(1, 1), -j(1, 0), -j(0, 1), j(0, 0);
       const Eigen::Matrix2d dj =
-        this->Area[i] * ((2.0 * j + 2.0 * d * cofactor) / chi - numerator * chiPrime / (chi * chi) * cofactor);
-      const Eigen::Matrix2d de = dj * this->Inverse[i].transpose();
-      const Eigen::Vector2d g[3] = { -de.col(0) - de.col(1), de.col(0), de.col(1) };
+        tri.Area * ((2.0 * j + 2.0 * d * cofactor) / chi - numerator * chiPrime / (chi * chi) * cofactor);
+      const Eigen::Matrix2d de = dj * tri.Inverse.transpose();
+      const Eigen::Vector2d corner[3] = { -de.col(0) - de.col(1), de.col(0), de.col(1) };
       for (int k = 0; k < 3; ++k)
       {
-        const std::array<int, 2>& u = this->Unknown[k][i];
-        if (u[0] >= 0)
-        {
-          (*gradient)[u[0]] += g[k][0];
-        }
-        if (u[1] >= 0)
-        {
-          (*gradient)[u[1]] += this->Sign[i] * g[k][1];
-        }
+        g[tri.Slot[k][0]] += corner[k][0];
+        g[tri.Slot[k][1]] += tri.Sign * corner[k][1];
       }
+    }
+    if (gradient)
+    {
+      *gradient = this->ExtendedGradient.head(n);
     }
     if (minimumDeterminant)
     {
@@ -389,25 +416,27 @@ std::vector<double> LayOutPatch(const TriangleMesh& mesh, const std::vector<int>
     reference << l1, e1.dot(e2) / l1, 0.0, twiceArea / l1;
     const int d = labels[t] / 2, d1 = (d + 1) % 3, d2 = (d + 2) % 3;
     const double sign = labels[t] % 2 == 0 ? 1.0 : -1.0;
-    problem.Triangles.push_back(t);
-    problem.Inverse.push_back(reference.inverse());
-    problem.Area.push_back(0.5 * twiceArea);
-    problem.Sign.push_back(sign);
+    PatchProblem::Triangle patchTriangle;
+    patchTriangle.Sign = sign;
+    patchTriangle.Inverse = reference.inverse();
+    patchTriangle.Area = 0.5 * twiceArea;
+    const int n = static_cast<int>(unknowns.size());
     for (int k = 0; k < 3; ++k)
     {
       const int v = tri[k];
-      problem.Unknown[k].push_back({ unknown[v][d1], unknown[v][d2] });
-      problem.Fixed[k].push_back(Eigen::Vector2d(x[v][d1], sign * x[v][d2]));
+      patchTriangle.Slot[k][0] = unknown[v][d1] >= 0 ? unknown[v][d1] : problem.Fix(n, x[v][d1]);
+      patchTriangle.Slot[k][1] = unknown[v][d2] >= 0 ? unknown[v][d2] : problem.Fix(n, x[v][d2]);
     }
+    problem.Triangles.push_back(patchTriangle);
   }
   double meanArea = 0.0;
-  for (double a : problem.Area)
+  for (const PatchProblem::Triangle& tri : problem.Triangles)
   {
-    meanArea += a / problem.Area.size();
+    meanArea += tri.Area / problem.Triangles.size();
   }
-  for (double& a : problem.Area)
+  for (PatchProblem::Triangle& tri : problem.Triangles)
   {
-    a /= meanArea; // relative, so that ε and the energies do not depend on the model's size
+    tri.Area /= meanArea; // relative, so that ε and the energies do not depend on the model's size
   }
   Eigen::VectorXd z(unknowns.size());
   for (size_t i = 0; i < unknowns.size(); ++i)
@@ -416,24 +445,23 @@ std::vector<double> LayOutPatch(const TriangleMesh& mesh, const std::vector<int>
   }
   // The scale of J (the polycube against the input: they differ by the lattice's cell size, for instance).
   double scale = 0.0;
+  const double* start = problem.Extend(z);
+  for (const PatchProblem::Triangle& tri : problem.Triangles)
   {
-    for (size_t i = 0; i < problem.Triangles.size(); ++i)
+    Eigen::Vector2d p[3];
+    for (int k = 0; k < 3; ++k)
     {
-      Eigen::Vector2d p[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        p[k] = problem.Fixed[k][i];
-      }
-      Eigen::Matrix2d edges;
-      edges.col(0) = p[1] - p[0];
-      edges.col(1) = p[2] - p[0];
-      scale += std::abs((edges * problem.Inverse[i]).determinant()) / problem.Triangles.size();
+      p[k] = PatchProblem::Corner(start, tri, k);
     }
+    Eigen::Matrix2d edges;
+    edges.col(0) = p[1] - p[0];
+    edges.col(1) = p[2] - p[0];
+    scale += std::abs((edges * tri.Inverse).determinant()) / problem.Triangles.size();
   }
   scale = std::sqrt(std::max(scale, 1e-300));
-  for (Eigen::Matrix2d& inverse : problem.Inverse)
+  for (PatchProblem::Triangle& tri : problem.Triangles)
   {
-    inverse /= scale;
+    tri.Inverse /= scale;
   }
   double minimum = 0.0;
   double energy = problem.Energy(z, nullptr, &minimum);
