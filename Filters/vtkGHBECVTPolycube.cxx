@@ -222,6 +222,15 @@ int vtkGHBECVTPolycube::RequestData(
   polycubehex::AddFieldValue(field, "FlippedTriangles", result.FlippedTriangles);
   polycubehex::AddFieldValue(field, "Iterations", result.Iterations);
   polycubehex::AddFieldValue(field, "UsedCurveSkeleton", usedSkeleton ? 1 : 0);
+  std::vector<double> frame; // row-major: the polycube's axes in the input's coordinates
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      frame.push_back(result.Frame(i, j));
+    }
+  }
+  polycubehex::AddFieldValues(field, "PolycubeFrame", frame);
   polycubehex::AddFieldValue(field, "CVTNumberOfCharts", result.CVTCharts);
   polycubehex::AddFieldValue(field, "CVTNumberOfCorners", result.CVTCorners);
   vtkNew<vtkDoubleArray> seconds;

@@ -17,8 +17,9 @@
  * (vtkMeshQuality's HexScaledJacobian), point data `ParametricCoordinates`, field data `MinScaledJacobian`,
  * `MeanScaledJacobian`, `NumberOfInvertedCells` (scaled Jacobian ≤ 0), `HausdorffDistance` (two-sided, point to
  * cell, between the mesh boundary and the input, vtkHausdorffDistancePointSetFilter), `RelativeHausdorffDistance`
- * (divided by the input's bounding-box diagonal), `CellSize` (the one used: when a grid leaves an inverted hex, grids of 0.85, 0.7 and 0.6 times it are tried and
- * the first without one kept), `GridAttempts`, `GridCells` (before pillowing) and `Seconds`
+ * (divided by the input's bounding-box diagonal), `CellSize` (the one used: when a grid leaves an inverted hex
+ * or the polycube folds on the lattice, grids of 0.85, 0.7, 0.6 and 0.5 times it are tried and the first without
+ * one kept), `GridAttempts`, `GridCells` (before pillowing) and `Seconds`
  * (quantization and grid, mapping, pillowing, smoothing, quality).
  * Output port 1 "Parametric Hex Mesh": the same hexes at `ParametricCoordinates` (polycube coordinates).
  *

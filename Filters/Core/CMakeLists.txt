@@ -2,6 +2,7 @@
 # module (and so into the ParaView plugin) and into the unit tests, never installed on its own.
 add_library(PolycubeHexCore STATIC
   BoundaryEnhancedCVT.cxx
+  CubeAlignment.cxx
   Curvature.cxx
   HexMesh.cxx
   HexMesher.cxx

@@ -90,11 +90,13 @@ HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>&
   const std::vector<int>& labels, const HexMesherParameters& parameters, const ProgressCallback& progress)
 {
   // A grid that leaves an inverted hex is tried again with smaller cells (the fold usually sits where a part is
-  // one or two cells thick); the first without one is kept, else the one with the fewest, then the best.
-  constexpr double Factors[] = { 1.0, 0.85, 0.7, 0.6 };
+  // one or two cells thick); the first without one is kept, else the one with the fewest, then the best. So is a
+  // polycube whose surface folds on the lattice (a short polycube edge rounded away): smaller cells keep it.
+  constexpr double Factors[] = { 1.0, 0.85, 0.7, 0.6, 0.5 };
   HexMesherResult best;
   int bestInverted = -1;
   double bestMinimum = -2.0;
+  bool failed = false;
   int attempt = 0;
   for (double factor : Factors)
   {
@@ -107,9 +109,17 @@ HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>&
     ++attempt;
     if (!result.Error.empty())
     {
-      if (bestInverted < 0)
+      // Only a fold on the lattice gets smaller cells; when no grid is made, the first error is reported.
+      const bool folds = result.Quantized.FlippedTriangles > 0;
+      if (bestInverted < 0 && !failed)
       {
         best = std::move(result);
+        best.Attempts = attempt;
+        failed = true;
+      }
+      if (folds && bestInverted < 0)
+      {
+        continue;
       }
       break;
     }

@@ -39,8 +39,9 @@ struct HexMesherResult
 };
 
 /**
- * When a grid leaves an inverted hex, grids of 0.85, 0.7 and 0.6 times the cell size are tried in turn; the
- * first without an inverted hex is kept (else the one with the fewest, then the best minimum).
+ * When a grid leaves an inverted hex, or the polycube surface folds on the lattice (a short polycube edge rounded
+ * away), grids of 0.85, 0.7, 0.6 and 0.5 times the cell size are tried in turn; the first without an inverted
+ * hex is kept (else the one with the fewest, then the best minimum; with no grid at all, the first error).
  */
 HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>& polycube,
   const std::vector<int>& labels, const HexMesherParameters& parameters, const ProgressCallback& progress = {});

@@ -1,6 +1,8 @@
 #include "Polycube.h"
 
+#include "CubeAlignment.h"
 #include "Curvature.h"
+#include "LabelSpace.h"
 #include "PolycubeDeformation.h"
 #include "PolycubeLabeling.h"
 #include "PolycubeUntangling.h"
@@ -25,6 +27,10 @@ constexpr int MaxRelabelFlipped = 120;
 constexpr int MaxRelabelTrials = 16;
 // How far around a relabelled region the polycube surface is solved again (vertex rings).
 constexpr int RelabelRings = 4;
+// The turn of the nearby poses (ConstructPolycubeWithFallback), and how near a cube rotation of the world the
+// aligned frame must be to count as the world's pose.
+constexpr double PoseJitterDegrees = 2.0;
+constexpr double SamePoseDegrees = 0.5;
 
 // Holds the polycube surface `x` except within `rings` vertex rings of the triangles whose label changed.
 DeformationAnchor AnchorAwayFrom(const TriangleMesh& mesh, const MeshTopology& topology,
@@ -356,15 +362,13 @@ struct PassCancelled
 };
 } // namespace
 
-PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std::vector<Eigen::Matrix3d>& labelSpace,
+namespace
+{
+// The skeleton's pass and the world-axes pass side by side (see ConstructPolycubeWithFallback).
+PolycubeResult ConstructBothPasses(const TriangleMesh& mesh, const std::vector<Eigen::Matrix3d>& labelSpace,
   const std::vector<int>& segments, const PolycubeParameters& parameters, bool& usedLabelSpace,
   const ProgressCallback& progress)
 {
-  usedLabelSpace = !labelSpace.empty();
-  if (labelSpace.empty())
-  {
-    return ConstructPolycube(mesh, labelSpace, segments, parameters, progress);
-  }
   std::atomic<bool> cancelled(false);
   std::future<PolycubeResult> world = std::async(std::launch::async, [&]() {
     try
@@ -399,6 +403,61 @@ PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std
     usedLabelSpace = false;
     return fallback;
   }
+  return result;
+}
+
+double RotationAngleDegrees(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b)
+{
+  const double cosine = std::max(-1.0, std::min(1.0, 0.5 * ((a * b.transpose()).trace() - 1.0)));
+  return std::acos(cosine) * 180.0 / 3.14159265358979323846;
+}
+} // namespace
+
+PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std::vector<Eigen::Matrix3d>& labelSpace,
+  const std::vector<int>& segments, const PolycubeParameters& parameters, bool& usedLabelSpace,
+  const ProgressCallback& progress)
+{
+  usedLabelSpace = !labelSpace.empty();
+  const ProgressCallback firstHalf = [&](double f) { ReportProgress(progress, 0.5 * f); };
+  PolycubeResult result = labelSpace.empty()
+    ? ConstructPolycube(mesh, labelSpace, segments, parameters, firstHalf)
+    : ConstructBothPasses(mesh, labelSpace, segments, parameters, usedLabelSpace, firstHalf);
+  if (result.Valid)
+  {
+    ReportProgress(progress, 1.0);
+    return result;
+  }
+  const Eigen::Matrix3d aligned = CubeAlignedFrame(mesh);
+  std::vector<Eigen::Matrix3d> poses;
+  if (RotationAngleDegrees(aligned, NearestCubeRotation(aligned)) > SamePoseDegrees)
+  {
+    poses.push_back(aligned);
+  }
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    poses.push_back(
+      Eigen::AngleAxisd(PoseJitterDegrees * 3.14159265358979323846 / 180.0, Eigen::Vector3d::Unit(axis)) * aligned);
+  }
+  for (size_t k = 0; k < poses.size(); ++k)
+  {
+    TriangleMesh posed = mesh;
+    for (Vec3& p : posed.Points)
+    {
+      const Eigen::Vector3d q = poses[k] * Eigen::Vector3d(p.data());
+      p = { q[0], q[1], q[2] };
+    }
+    PolycubeResult attempt = ConstructPolycube(posed, {}, segments, parameters, [&](double f) {
+      ReportProgress(progress, 0.5 + 0.5 * (k + f) / poses.size());
+    });
+    if (attempt.Valid)
+    {
+      attempt.Frame = poses[k];
+      usedLabelSpace = false;
+      ReportProgress(progress, 1.0);
+      return attempt;
+    }
+  }
+  ReportProgress(progress, 1.0);
   return result;
 }
 

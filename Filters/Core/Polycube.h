@@ -46,7 +46,10 @@ struct PolycubeResult
   std::vector<int> Labels; ///< 0..5 = +X, −X, +Y, −Y, +Z, −Z
   std::vector<int> Charts;
   std::vector<char> IsCorner;
-  std::vector<Vec3> Coordinates; ///< the polycube surface
+  std::vector<Vec3> Coordinates; ///< the polycube surface, in the polycube's axes
+  /// Rotation from the input's coordinates to the polycube's axes, in which Labels and Coordinates are given:
+  /// the identity unless only a cube-aligned pose gave a valid polycube (ConstructPolycubeWithFallback).
+  Eigen::Matrix3d Frame = Eigen::Matrix3d::Identity();
   int NumberOfCharts = 0;
   int NumberOfCorners = 0;
   int FlippedTriangles = 0;
@@ -70,8 +73,13 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
  * No hand edits: the skeleton's frames first (gHBECVT), world axes (HBECVT) when those give no valid polycube,
  * as on shapes whose parts are not tubes; the skeleton's result is kept when both or neither are valid. The
  * world-axes pass runs on another thread at the same time, so that falling back costs no wall time, and stops
- * as soon as the skeleton's pass turns out valid. `usedLabelSpace` says which result was kept. Progress is
- * reported from the calling thread only.
+ * as soon as the skeleton's pass turns out valid. When neither is valid (or, without a skeleton, the world-axes
+ * pass is not), HBECVT runs in poses that depend on the shape rather than on its coordinates: the cube-aligned
+ * frame (CubeAlignment.h; skipped when it is the world's up to the cube's symmetries, already tried) and that
+ * frame turned by PoseJitterDegrees about each of its axes, in that order, the first valid one kept (with its
+ * Frame). Validity turns on small changes of pose (fertility: valid in 7 of 12 poses within 5° of its given
+ * one), so a few nearby poses are cheap restarts. `usedLabelSpace` says whether the skeleton's result was kept.
+ * Progress is reported from the calling thread only: the first passes up to one half, the poses the rest.
  */
 PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std::vector<Eigen::Matrix3d>& labelSpace,
   const std::vector<int>& segments, const PolycubeParameters& parameters, bool& usedLabelSpace,

@@ -1,12 +1,18 @@
 // vtkGHBECVTPolycube on the real surfaces of ../shared/data with its defaults and no hand edits: for each model
 // charts, corners, validity, flipped triangles and seconds; valid on all 6 models (the issue asks for at least
 // 4; the bar is what is measured, so that a regression shows), each valid one
-// with no flipped triangle and every chart a polycube face (a valid labeling). Skipped when the folder is absent.
+// with no flipped triangle and every chart a polycube face (a valid labeling). Then each model again in two
+// fixed rotated poses, all 12 valid: the cube-aligned poses the filter falls back to make validity depend on the
+// shape, not on the coordinates it came in (without them, 11 of 18 random rotations of these models were
+// valid). Skipped when the folder is absent.
 #include "FilterTesting.h"
 #include "vtkGHBECVTPolycube.h"
 
+#include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkStringArray.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
 
 #include <chrono>
 #include <cstdio>
@@ -20,7 +26,9 @@ int main(int argc, char* argv[])
   }
   const char* models[] = { "bunny_igl.obj", "bust_hexgen.obj", "eight.obj", "fertility_hexgen.obj",
     "hepta_hexgen.obj", "rockerarm_hexgen.obj" };
-  int valid = 0, present = 0;
+  // (angle in degrees, axis): none, then two arbitrary rotations.
+  const double poses[][4] = { { 0.0, 0.0, 0.0, 1.0 }, { 117.0, 0.3, -0.8, 0.5 }, { 63.0, -0.6, 0.2, 0.77 } };
+  int valid = 0, present = 0, rotatedValid = 0, rotated = 0;
   for (const char* model : models)
   {
     const std::string path = shared + "/" + model;
@@ -30,34 +38,51 @@ int main(int argc, char* argv[])
       continue;
     }
     ++present;
-    vtkNew<vtkGHBECVTPolycube> polycube;
-    polycube->SetInputData(filtertesting::ReadSurface(path));
-    const auto start = std::chrono::steady_clock::now();
-    polycube->Update();
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    vtkFieldData* field = polycube->GetOutput(0)->GetFieldData();
-    auto value = [field](const char* name) { return static_cast<int>(field->GetArray(name)->GetTuple1(0)); };
-    std::string why;
-    auto* reasons = vtkStringArray::SafeDownCast(field->GetAbstractArray("InvalidReasons"));
-    for (vtkIdType i = 0; reasons && i < reasons->GetNumberOfValues(); ++i)
+    vtkSmartPointer<vtkPolyData> surface = filtertesting::ReadSurface(path);
+    for (const auto& pose : poses)
     {
-      why += (why.empty() ? "" : "; ") + reasons->GetValue(i);
-    }
-    std::printf("%s: %d charts, %d corners, valid %d, %d flipped, %s frames, %.1f s%s%s\n", model,
-      value("NumberOfCharts"), value("NumberOfCorners"), value("PolycubeValid"), value("FlippedTriangles"),
-      value("UsedCurveSkeleton") ? "skeleton" : "world", seconds, why.empty() ? "" : ": ", why.c_str());
-    if (value("PolycubeValid") == 1)
-    {
-      ++valid;
-      CHECK_EQUAL(value("FlippedTriangles"), 0);
-      CHECK(reasons == nullptr || reasons->GetNumberOfValues() == 0);
-      CHECK(value("NumberOfCorners") >= 8); // a polycube has at least a cube's corners
+      vtkNew<vtkTransform> rotation;
+      rotation->RotateWXYZ(pose[0], pose[1], pose[2], pose[3]);
+      vtkNew<vtkTransformPolyDataFilter> posed;
+      posed->SetInputData(surface);
+      posed->SetTransform(rotation);
+      posed->Update();
+      vtkNew<vtkGHBECVTPolycube> polycube;
+      polycube->SetInputData(posed->GetOutput());
+      const auto start = std::chrono::steady_clock::now();
+      polycube->Update();
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      vtkFieldData* field = polycube->GetOutput(0)->GetFieldData();
+      auto value = [field](const char* name) { return static_cast<int>(field->GetArray(name)->GetTuple1(0)); };
+      std::string why;
+      auto* reasons = vtkStringArray::SafeDownCast(field->GetAbstractArray("InvalidReasons"));
+      for (vtkIdType i = 0; reasons && i < reasons->GetNumberOfValues(); ++i)
+      {
+        why += (why.empty() ? "" : "; ") + reasons->GetValue(i);
+      }
+      // The polycube's axes: the world's, or a pose of the surface's own (PolycubeFrame not the identity).
+      vtkDataArray* frame = field->GetArray("PolycubeFrame");
+      const bool ownPose = frame->GetTuple1(0) != 1.0 || frame->GetTuple1(4) != 1.0 || frame->GetTuple1(8) != 1.0;
+      std::printf("%s rotated %.0f°: %d charts, %d corners, valid %d, %d flipped, %s, %.1f s%s%s\n", model, pose[0],
+        value("NumberOfCharts"), value("NumberOfCorners"), value("PolycubeValid"), value("FlippedTriangles"),
+        value("UsedCurveSkeleton") ? "skeleton frames" : (ownPose ? "cube-aligned pose" : "world axes"), seconds,
+        why.empty() ? "" : ": ", why.c_str());
+      if (value("PolycubeValid") == 1)
+      {
+        (pose[0] == 0.0 ? valid : rotatedValid) += 1;
+        CHECK_EQUAL(value("FlippedTriangles"), 0);
+        CHECK(reasons == nullptr || reasons->GetNumberOfValues() == 0);
+        CHECK(value("NumberOfCorners") >= 8); // a polycube has at least a cube's corners
+      }
+      rotated += pose[0] == 0.0 ? 0 : 1;
     }
   }
-  std::cout << valid << " of " << present << " models give a valid polycube\n";
+  std::cout << valid << " of " << present << " models give a valid polycube, " << rotatedValid << " of " << rotated
+            << " rotated copies\n";
   if (present == 6)
   {
     CHECK(valid == 6);
+    CHECK(rotatedValid == 12);
   }
   return testharness::Finish("TestGHBECVTPolycubeSharedData");
 }

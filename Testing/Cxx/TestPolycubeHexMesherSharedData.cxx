@@ -3,12 +3,17 @@
 // inverted hexes, Hausdorff distance and seconds. Zero inverted hexes on every model with a valid polycube,
 // and a minimum and mean scaled Jacobian at least the authors' hand-assisted meshes' (fertility 0.202 / 0.798,
 // rockerarm 0.101 / 0.817, hepta 0.242 / 0.897). A model without a valid polycube is reported, not meshed.
-// Skipped when the folder is absent.
+// Then fertility in a rotated pose, where only a cube-aligned pose of its own gives a valid polycube (its axes
+// rotated against the input's) and the default cells fold a short polycube edge on the lattice: meshed all the
+// same, with the authors' figures. Skipped when the folder is absent.
 #include "FilterTesting.h"
 #include "vtkGHBECVTPolycube.h"
 #include "vtkPolycubeHexMesher.h"
 
+#include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <chrono>
@@ -65,5 +70,37 @@ int main(int argc, char* argv[])
     CHECK(field("MeanScaledJacobian") >= model.ReferenceMean);
   }
   std::cout << meshed << " of 6 models meshed\n";
+  const std::string fertility = shared + "/fertility_hexgen.obj";
+  if (std::ifstream(fertility))
+  {
+    vtkNew<vtkTransform> rotation;
+    rotation->RotateWXYZ(117.0, 0.3, -0.8, 0.5);
+    vtkNew<vtkTransformPolyDataFilter> posed;
+    posed->SetInputData(filtertesting::ReadSurface(fertility));
+    posed->SetTransform(rotation);
+    vtkNew<vtkGHBECVTPolycube> polycube;
+    polycube->SetInputConnection(posed->GetOutputPort());
+    vtkNew<vtkPolycubeHexMesher> mesher;
+    mesher->SetInputConnection(polycube->GetOutputPort(0));
+    mesher->Update();
+    vtkFieldData* labeled = polycube->GetOutput(0)->GetFieldData();
+    vtkDataArray* frame = labeled->GetArray("PolycubeFrame");
+    vtkUnstructuredGrid* mesh = mesher->GetOutput(0);
+    CHECK_EQUAL(labeled->GetArray("PolycubeValid")->GetTuple1(0), 1.0);
+    CHECK(frame->GetTuple1(0) != 1.0); // a pose of its own
+    CHECK(mesh->GetNumberOfCells() > 0);
+    if (mesh->GetNumberOfCells() > 0)
+    {
+      auto field = [mesh](const char* name) { return mesh->GetFieldData()->GetArray(name)->GetTuple1(0); };
+      std::printf("fertility rotated 117°: %lld hexes, scaled Jacobian min %.3f mean %.3f, %d inverted, Hausdorff "
+                  "%.4f of the diagonal, grid attempts %d\n",
+        static_cast<long long>(mesh->GetNumberOfCells()), field("MinScaledJacobian"), field("MeanScaledJacobian"),
+        static_cast<int>(field("NumberOfInvertedCells")), field("RelativeHausdorffDistance"),
+        static_cast<int>(field("GridAttempts")));
+      CHECK_EQUAL(field("NumberOfInvertedCells"), 0.0);
+      CHECK(field("MinScaledJacobian") >= 0.202);
+      CHECK(field("MeanScaledJacobian") >= 0.798);
+    }
+  }
   return testharness::Finish("TestPolycubeHexMesherSharedData");
 }
