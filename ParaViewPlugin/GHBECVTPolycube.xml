@@ -10,7 +10,10 @@
         that every chart becomes an axis-aligned plane. Output "Labeled Surface": PolycubeLabel, ChartId,
         PolycubeCoordinates, IsCorner and the validity report in field data; output "Polycube": the polycube
         surface. The skeleton is computed with the Curve Skeleton defaults unless one is connected to the
-        Skeleton input (together with that filter's Surface output as Input).
+        Skeleton input (together with that filter's Surface output as Input). When the skeleton's frames give no
+        valid polycube, world normals are tried (UsedCurveSkeleton = 0), and when those give none either, poses of
+        the surface's own (its cube-aligned frame and three poses 2 degrees from it); the polycube's axes are then
+        rotated against the input's, by the rotation in the field data PolycubeFrame.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
