@@ -252,6 +252,44 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
     ReportProgress(progress, double(sweep + 1) / total);
   }
 
+  // One climb of v: along the gradient of `objective` (central differences), steps from a fifth of the mean edge
+  // length at v halving down to a thousandth, the first that `accept` takes kept; else v stays.
+  auto climb = [&](int v, const auto& objective, const auto& accept) {
+    double size = 0.0;
+    for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
+    {
+      size += Distance(mesh.Points[*w], mesh.Points[v]) / neighbours.RowSize(v);
+    }
+    const double h = 1e-4 * size;
+    Vec3 gradient{ 0.0, 0.0, 0.0 };
+    const Vec3 p = mesh.Points[v];
+    for (int c = 0; c < 3; ++c)
+    {
+      mesh.Points[v][c] = p[c] + h;
+      const double plus = objective();
+      mesh.Points[v][c] = p[c] - h;
+      const double minus = objective();
+      mesh.Points[v][c] = p[c];
+      gradient[c] = (plus - minus) / (2.0 * h);
+    }
+    const double norm = std::sqrt(gradient[0] * gradient[0] + gradient[1] * gradient[1] + gradient[2] * gradient[2]);
+    if (!(norm > 0.0))
+    {
+      return false;
+    }
+    const SurfacePoint surfaceBefore = map.Surface[v];
+    for (double step = 0.2 * size; step > 1e-3 * size; step *= 0.5)
+    {
+      place(v, { p[0] + step * gradient[0] / norm, p[1] + step * gradient[1] / norm, p[2] + step * gradient[2] / norm });
+      if (accept())
+      {
+        return true;
+      }
+      mesh.Points[v] = p;
+      map.Surface[v] = surfaceBefore;
+    }
+    return false;
+  };
   // Climbs the soft minimum at the vertices of the hexes below the quality threshold.
   auto optimize = [&](bool report) {
     for (int iteration = 0; iteration < parameters.OptimizationIterations; ++iteration)
@@ -274,45 +312,15 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
         {
           continue;
         }
-        double size = 0.0;
-        for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
-        {
-          size += Distance(mesh.Points[*w], mesh.Points[v]) / neighbours.RowSize(v);
-        }
         // Climb a soft minimum of the hexes around v (the plain minimum has no useful gradient where two hexes
         // tie); a step is kept when it raises the soft minimum without lowering the true one.
         const double before = worstAround(v), softBefore = softAround(v), shortestBefore = shortestAround(v);
-        const double h = 1e-4 * size;
-        Vec3 gradient{ 0.0, 0.0, 0.0 };
-        const Vec3 p = mesh.Points[v];
-        for (int c = 0; c < 3; ++c)
+        if (climb(v, [&]() { return softAround(v); }, [&]() {
+              return worstAround(v) >= before && softAround(v) > softBefore && shortestAround(v) >= shortestBefore;
+            }))
         {
-          mesh.Points[v][c] = p[c] + h;
-          const double plus = softAround(v);
-          mesh.Points[v][c] = p[c] - h;
-          const double minus = softAround(v);
-          mesh.Points[v][c] = p[c];
-          gradient[c] = (plus - minus) / (2.0 * h);
-        }
-        const double norm = std::sqrt(gradient[0] * gradient[0] + gradient[1] * gradient[1] + gradient[2] * gradient[2]);
-        if (!(norm > 0.0))
-        {
-          continue;
-        }
-        const SurfacePoint surfaceBefore = map.Surface[v];
-        for (double step = 0.2 * size; step > 1e-3 * size; step *= 0.5)
-        {
-          const Vec3 q{ p[0] + step * gradient[0] / norm, p[1] + step * gradient[1] / norm,
-            p[2] + step * gradient[2] / norm };
-          place(v, q);
-          if (worstAround(v) >= before && softAround(v) > softBefore && shortestAround(v) >= shortestBefore)
-          {
-            ++kept;
-            ++moved;
-            break;
-          }
-          mesh.Points[v] = p;
-          map.Surface[v] = surfaceBefore;
+          ++kept;
+          ++moved;
         }
       }
       if (report)
@@ -473,45 +481,16 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
         {
           continue;
         }
-        double size = 0.0;
-        for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
-        {
-          size += Distance(mesh.Points[*w], mesh.Points[v]) / neighbours.RowSize(v);
-        }
         const double sumBefore = sumAround(v), shortestBefore = shortestAround(v);
-        const double h = 1e-4 * size;
-        Vec3 gradient{ 0.0, 0.0, 0.0 };
-        const Vec3 p = mesh.Points[v];
-        for (int c = 0; c < 3; ++c)
+        if (climb(v, [&]() { return sumAround(v); }, [&]() {
+              return worstAround(v) >= floor && sumAround(v) > sumBefore && shortestAround(v) >= shortestBefore;
+            }))
         {
-          mesh.Points[v][c] = p[c] + h;
-          const double plus = sumAround(v);
-          mesh.Points[v][c] = p[c] - h;
-          const double minus = sumAround(v);
-          mesh.Points[v][c] = p[c];
-          gradient[c] = (plus - minus) / (2.0 * h);
-        }
-        const double norm = std::sqrt(gradient[0] * gradient[0] + gradient[1] * gradient[1] + gradient[2] * gradient[2]);
-        if (!(norm > 0.0))
-        {
-          continue;
-        }
-        const SurfacePoint surfaceBefore = map.Surface[v];
-        for (double step = 0.2 * size; step > 1e-3 * size; step *= 0.5)
-        {
-          place(v, { p[0] + step * gradient[0] / norm, p[1] + step * gradient[1] / norm,
-                     p[2] + step * gradient[2] / norm });
-          if (worstAround(v) >= floor && sumAround(v) > sumBefore && shortestAround(v) >= shortestBefore)
+          next[v] = 1;
+          for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
           {
-            next[v] = 1;
-            for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
-            {
-              next[*w] = 1;
-            }
-            break;
+            next[*w] = 1;
           }
-          mesh.Points[v] = p;
-          map.Surface[v] = surfaceBefore;
         }
       }
       ReportProgress(progress, double(total - MaxMeanClimbSweeps + sweep + 1) / total);
