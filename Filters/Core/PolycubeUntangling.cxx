@@ -260,17 +260,17 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
   const std::vector<int> fixedAxes = FixedAxes(mesh, labels);
   const double tolerance = 1e-12 * std::max(BoundingBoxDiagonal(x), 1e-300);
   auto flipped = [&](int t) { return SignedPolycubeArea(mesh, labels, x, t) <= flipThreshold; };
-  auto countFlipped = [&]() { return CountFlipped(mesh, labels, x, flipThreshold); };
 
-  int remaining = countFlipped();
-  std::vector<Constraint> constraints;
-  for (int sweep = 0; sweep < maxSweeps && remaining > 0; ++sweep)
-  {
-    std::vector<int> active;
+  // The flipped triangles, counted, and the vertices of their stars and their neighbours, to move next.
+  std::vector<int> active;
+  auto scan = [&]() {
+    active.clear();
+    int count = 0;
     for (int t = 0; t < nt; ++t)
     {
       if (flipped(t))
       {
+        ++count;
         for (int v : mesh.Triangles[t])
         {
           active.push_back(v);
@@ -278,6 +278,12 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
         }
       }
     }
+    return count;
+  };
+  int remaining = scan();
+  std::vector<Constraint> constraints;
+  for (int sweep = 0; sweep < maxSweeps && remaining > 0; ++sweep)
+  {
     std::sort(active.begin(), active.end());
     active.erase(std::unique(active.begin(), active.end()), active.end());
     bool moved = false;
@@ -296,10 +302,18 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
       {
         continue;
       }
+      int flippedBefore = 0;
+      for (const int* t = vertexTriangles.RowBegin(v); t != vertexTriangles.RowEnd(v); ++t)
+      {
+        flippedBefore += flipped(*t) ? 1 : 0;
+      }
+      if (flippedBefore == 0)
+      {
+        continue; // nothing to unfold around v
+      }
       // Triangle (v, a, b) with label axis d and sign s: s·((a − v) × (b − v))_d = s·(a × b)_d + s·((b − a) × v)_d,
       // linear in v; divided by the projected |b − a| it is v's distance to the line ab.
       constraints.clear();
-      int flippedBefore = 0;
       double worstBefore = std::numeric_limits<double>::infinity();
       for (const int* t = vertexTriangles.RowBegin(v); t != vertexTriangles.RowEnd(v); ++t)
       {
@@ -312,7 +326,6 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
         const double e1 = b[d1] - a[d1], e2 = b[d2] - a[d2];
         const double length = std::hypot(e1, e2);
         const double area = SignedPolycubeArea(mesh, labels, x, *t);
-        flippedBefore += area <= flipThreshold ? 1 : 0;
         if (!(length > tolerance))
         {
           continue; // an edge of zero projected length: v cannot change this triangle's area
@@ -337,7 +350,7 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
         }
         constraints.push_back(c);
       }
-      if (constraints.empty() || flippedBefore == 0)
+      if (constraints.empty())
       {
         continue;
       }
@@ -382,7 +395,7 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
       moved = true;
     }
     const int before = remaining;
-    remaining = countFlipped();
+    remaining = scan();
     if (!moved || before - remaining < std::max(1, before / 100))
     {
       break;
