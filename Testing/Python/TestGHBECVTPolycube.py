@@ -47,6 +47,9 @@ class GHBECVTPolycubeFromPython(unittest.TestCase):
         np.testing.assert_array_equal(vtk_to_numpy(polycube.GetOutput(1).GetPoints().GetData()), coordinates)
         corners = vtk_to_numpy(labeled.GetPointData().GetArray("IsCorner"))
         self.assertEqual(int(corners.sum()), 12)
+        # Valid in the skeleton's frames: the polycube's axes are the input's (PolycubeFrame, row-major).
+        frame = vtk_to_numpy(field.GetArray("PolycubeFrame"))
+        np.testing.assert_array_equal(frame, np.eye(3).ravel())
 
     def test_defaults(self):
         f = polycubehex.vtkGHBECVTPolycube()
