@@ -9,7 +9,9 @@
  * input (a normal turning by more than 30° nearby) stay, so that sharp features stay, unless a hex around them
  * is inverted. Then optimization of the worst elements: every vertex of a hex below the quality threshold
  * climbs the gradient (central differences) of a soft minimum of the corner scaled Jacobians around it, with a halving
- * line search, boundary moves projected, each step kept only if it improves.
+ * line search, boundary moves projected, each step kept only if it improves. Then relaxation rounds of the
+ * boundary layers and the bad hexes together (HexUntangling.h), and last a climb of the mean: each vertex up the
+ * sum of the scaled Jacobians around it, the mesh's minimum a floor.
  *
  * Preconditions: `map` describes `mesh` (same vertices); the surface points are on `input`.
  */
