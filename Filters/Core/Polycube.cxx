@@ -31,6 +31,7 @@ constexpr int RelabelRings = 4;
 // aligned frame must be to count as the world's pose.
 constexpr double PoseJitterDegrees = 2.0;
 constexpr double SamePoseDegrees = 0.5;
+constexpr double RadiansPerDegree = 3.14159265358979323846 / 180.0;
 
 // Holds the polycube surface `x` except within `rings` vertex rings of the triangles whose label changed.
 DeformationAnchor AnchorAwayFrom(const TriangleMesh& mesh, const MeshTopology& topology,
@@ -409,7 +410,7 @@ PolycubeResult ConstructBothPasses(const TriangleMesh& mesh, const std::vector<E
 double RotationAngleDegrees(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b)
 {
   const double cosine = std::max(-1.0, std::min(1.0, 0.5 * ((a * b.transpose()).trace() - 1.0)));
-  return std::acos(cosine) * 180.0 / 3.14159265358979323846;
+  return std::acos(cosine) / RadiansPerDegree;
 }
 } // namespace
 
@@ -435,8 +436,7 @@ PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std
   }
   for (int axis = 0; axis < 3; ++axis)
   {
-    poses.push_back(
-      Eigen::AngleAxisd(PoseJitterDegrees * 3.14159265358979323846 / 180.0, Eigen::Vector3d::Unit(axis)) * aligned);
+    poses.push_back(Eigen::AngleAxisd(PoseJitterDegrees * RadiansPerDegree, Eigen::Vector3d::Unit(axis)) * aligned);
   }
   for (size_t k = 0; k < poses.size(); ++k)
   {
