@@ -438,23 +438,65 @@ PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std
   {
     poses.push_back(Eigen::AngleAxisd(PoseJitterDegrees * RadiansPerDegree, Eigen::Vector3d::Unit(axis)) * aligned);
   }
-  for (size_t k = 0; k < poses.size(); ++k)
-  {
+  // Two poses at a time (the second on another thread, cancelled when the first is valid): the first valid one
+  // in the list's order is kept, as if they ran one after the other.
+  auto inPose = [&](size_t k, const ProgressCallback& report) {
     TriangleMesh posed = mesh;
     for (Vec3& p : posed.Points)
     {
       const Eigen::Vector3d q = poses[k] * Eigen::Vector3d(p.data());
       p = { q[0], q[1], q[2] };
     }
-    PolycubeResult attempt = ConstructPolycube(posed, {}, segments, parameters, [&](double f) {
-      ReportProgress(progress, 0.5 + 0.5 * (k + f) / poses.size());
-    });
-    if (attempt.Valid)
+    PolycubeResult attempt = ConstructPolycube(posed, {}, segments, parameters, report);
+    attempt.Frame = poses[k];
+    return attempt;
+  };
+  for (size_t k = 0; k < poses.size(); k += 2)
+  {
+    std::atomic<bool> cancelled(false);
+    std::future<PolycubeResult> next;
+    if (k + 1 < poses.size())
     {
-      attempt.Frame = poses[k];
-      usedLabelSpace = false;
-      ReportProgress(progress, 1.0);
-      return attempt;
+      next = std::async(std::launch::async, [&, k]() {
+        try
+        {
+          return inPose(k + 1, [&](double) {
+            if (cancelled)
+            {
+              throw PassCancelled();
+            }
+          });
+        }
+        catch (const PassCancelled&)
+        {
+          return PolycubeResult();
+        }
+      });
+    }
+    PolycubeResult attempt;
+    try
+    {
+      attempt = inPose(k, [&](double f) { ReportProgress(progress, 0.5 + 0.5 * (k + 2 * f) / poses.size()); });
+    }
+    catch (...)
+    {
+      cancelled = true;
+      if (next.valid())
+      {
+        next.wait();
+      }
+      throw;
+    }
+    cancelled = attempt.Valid;
+    PolycubeResult second = next.valid() ? next.get() : PolycubeResult();
+    for (PolycubeResult* candidate : { &attempt, &second })
+    {
+      if (candidate->Valid)
+      {
+        usedLabelSpace = false;
+        ReportProgress(progress, 1.0);
+        return std::move(*candidate);
+      }
     }
   }
   ReportProgress(progress, 1.0);
