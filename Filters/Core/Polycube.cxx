@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <future>
 #include <map>
 
@@ -361,20 +362,18 @@ namespace
 struct PassCancelled
 {
 };
-} // namespace
 
-namespace
-{
-// The skeleton's pass and the world-axes pass side by side (see ConstructPolycubeWithFallback).
-PolycubeResult ConstructBothPasses(const TriangleMesh& mesh, const std::vector<Eigen::Matrix3d>& labelSpace,
-  const std::vector<int>& segments, const PolycubeParameters& parameters, bool& usedLabelSpace,
-  const ProgressCallback& progress)
+using Pass = std::function<PolycubeResult(const ProgressCallback&)>;
+
+// `first` on this thread, with the progress, and `second` on another, cancelled (its result then empty and
+// invalid) as soon as `first` turns out valid: whichever is preferred, no wall time is lost waiting for both.
+std::pair<PolycubeResult, PolycubeResult> SideBySide(const Pass& first, const Pass& second, const ProgressCallback& progress)
 {
   std::atomic<bool> cancelled(false);
-  std::future<PolycubeResult> world = std::async(std::launch::async, [&]() {
+  std::future<PolycubeResult> other = std::async(std::launch::async, [&]() {
     try
     {
-      return ConstructPolycube(mesh, {}, segments, parameters, [&](double) {
+      return second([&](double) {
         if (cancelled)
         {
           throw PassCancelled();
@@ -389,22 +388,17 @@ PolycubeResult ConstructBothPasses(const TriangleMesh& mesh, const std::vector<E
   PolycubeResult result;
   try
   {
-    result = ConstructPolycube(mesh, labelSpace, segments, parameters, progress);
+    result = first(progress);
   }
   catch (...)
   {
     cancelled = true;
-    world.wait();
+    other.wait();
     throw;
   }
   cancelled = result.Valid;
-  PolycubeResult fallback = world.get();
-  if (!result.Valid && fallback.Valid)
-  {
-    usedLabelSpace = false;
-    return fallback;
-  }
-  return result;
+  PolycubeResult later = other.get();
+  return { std::move(result), std::move(later) };
 }
 
 double RotationAngleDegrees(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b)
@@ -420,9 +414,23 @@ PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std
 {
   usedLabelSpace = !labelSpace.empty();
   const ProgressCallback firstHalf = [&](double f) { ReportProgress(progress, 0.5 * f); };
-  PolycubeResult result = labelSpace.empty()
-    ? ConstructPolycube(mesh, labelSpace, segments, parameters, firstHalf)
-    : ConstructBothPasses(mesh, labelSpace, segments, parameters, usedLabelSpace, firstHalf);
+  PolycubeResult result;
+  if (labelSpace.empty())
+  {
+    result = ConstructPolycube(mesh, labelSpace, segments, parameters, firstHalf);
+  }
+  else
+  {
+    auto passes = SideBySide(
+      [&](const ProgressCallback& r) { return ConstructPolycube(mesh, labelSpace, segments, parameters, r); },
+      [&](const ProgressCallback& r) { return ConstructPolycube(mesh, {}, segments, parameters, r); }, firstHalf);
+    result = std::move(passes.first);
+    if (!result.Valid && passes.second.Valid)
+    {
+      usedLabelSpace = false;
+      result = std::move(passes.second);
+    }
+  }
   if (result.Valid)
   {
     ReportProgress(progress, 1.0);
@@ -438,8 +446,8 @@ PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std
   {
     poses.push_back(Eigen::AngleAxisd(PoseJitterDegrees * RadiansPerDegree, Eigen::Vector3d::Unit(axis)) * aligned);
   }
-  // Two poses at a time (the second on another thread, cancelled when the first is valid): the first valid one
-  // in the list's order is kept, as if they ran one after the other.
+  // Two poses at a time (SideBySide): the first valid one in the list's order is kept, as if they ran one after the
+  // other.
   auto inPose = [&](size_t k, const ProgressCallback& report) {
     TriangleMesh posed = mesh;
     for (Vec3& p : posed.Points)
@@ -453,43 +461,12 @@ PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std
   };
   for (size_t k = 0; k < poses.size(); k += 2)
   {
-    std::atomic<bool> cancelled(false);
-    std::future<PolycubeResult> next;
-    if (k + 1 < poses.size())
-    {
-      next = std::async(std::launch::async, [&, k]() {
-        try
-        {
-          return inPose(k + 1, [&](double) {
-            if (cancelled)
-            {
-              throw PassCancelled();
-            }
-          });
-        }
-        catch (const PassCancelled&)
-        {
-          return PolycubeResult();
-        }
-      });
-    }
-    PolycubeResult attempt;
-    try
-    {
-      attempt = inPose(k, [&](double f) { ReportProgress(progress, 0.5 + 0.5 * (k + 2 * f) / poses.size()); });
-    }
-    catch (...)
-    {
-      cancelled = true;
-      if (next.valid())
-      {
-        next.wait();
-      }
-      throw;
-    }
-    cancelled = attempt.Valid;
-    PolycubeResult second = next.valid() ? next.get() : PolycubeResult();
-    for (PolycubeResult* candidate : { &attempt, &second })
+    const ProgressCallback report = [&](double f) { ReportProgress(progress, 0.5 + 0.5 * (k + 2 * f) / poses.size()); };
+    auto attempts = k + 1 < poses.size()
+      ? SideBySide([&](const ProgressCallback& r) { return inPose(k, r); },
+          [&](const ProgressCallback& r) { return inPose(k + 1, r); }, report)
+      : std::make_pair(inPose(k, report), PolycubeResult());
+    for (PolycubeResult* candidate : { &attempts.first, &attempts.second })
     {
       if (candidate->Valid)
       {
