@@ -48,7 +48,7 @@ constexpr int MeanRelaxStages = 1;
 // the global minimum a floor, over the vertices of the hexes below MeanClimbQuality and then of those around
 // the moves of the sweep before, until a sweep raises the mean by less than MinMeanClimbGain. The relaxation
 // energy above measures distortion from the grid's cubes, not the scaled Jacobian: on the rocker arm this
-// climb took the mean from 0.790 to 0.875, fertility's from 0.805 to 0.875, hepta's from 0.937 to 0.959.
+// climb took the mean from 0.790 to 0.870, fertility's from 0.805 to 0.871, hepta's from 0.937 to 0.954.
 constexpr int MaxMeanClimbSweeps = 20;
 constexpr double MeanClimbQuality = 0.999;
 constexpr double MinMeanClimbGain = 1e-3;
@@ -486,6 +486,7 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
               return worstAround(v) >= floor && sumAround(v) > sumBefore && shortestAround(v) >= shortestBefore;
             }))
         {
+          ++kept;
           next[v] = 1;
           for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
           {
