@@ -113,7 +113,7 @@ struct PatchProblem
   struct Triangle
   {
     // Per corner, where its in-plane coordinates (u, v) = (x_d1, s x_d2) are read in the extended vector (the
-    // unknowns, then the fixed values): branch-free, this is the untangler's inner loop.
+    // unknowns, then the fixed values), so that free and fixed corners read alike.
     int Slot[3][2];
     double Sign; // s, the sign of the triangle's label
     Eigen::Matrix2d Inverse; // of its reference edge matrix
@@ -122,7 +122,7 @@ struct PatchProblem
   std::vector<Triangle> Triangles;
   std::vector<double> FixedValues;
   double Epsilon = 1.0;
-  mutable Eigen::VectorXd Extended, ExtendedGradient;
+  mutable Eigen::VectorXd Extended, ExtendedGradient; // scratch: one problem is evaluated by one thread at a time
 
   /// The slot of a fixed value.
   int Fix(int unknowns, double value)
