@@ -1,5 +1,7 @@
 #include "CubeAlignment.h"
 
+#include "Curvature.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -19,19 +21,15 @@ struct NormalMoments
 
   explicit NormalMoments(const TriangleMesh& mesh)
   {
+    const std::vector<Vec3> normals = TriangleNormals(mesh);
     for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
     {
-      const Triangle& tri = mesh.Triangles[t];
-      const Eigen::Vector3d a(mesh.Points[tri[0]].data()), b(mesh.Points[tri[1]].data()),
-        c(mesh.Points[tri[2]].data());
-      const Eigen::Vector3d cross = (b - a).cross(c - a);
-      const double twice = cross.norm();
-      if (!(twice > 0.0))
+      const double area = TriangleArea(mesh, t);
+      if (!(area > 0.0))
       {
         continue;
       }
-      const Eigen::Vector3d n = cross / twice;
-      const double area = 0.5 * twice;
+      const Vec3& n = normals[t];
       this->Area += area;
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
