@@ -18,6 +18,23 @@
 namespace polycubehex
 {
 
+namespace detail
+{
+// The energy at a trial point where only the comparison with `bound` matters: a problem with EnergyAbove(z,
+// bound) may stop summing, returning any value above the bound, once its partial sum exceeds it.
+template <typename Problem>
+auto TrialEnergy(const Problem& problem, const Eigen::VectorXd& z, double bound, int)
+  -> decltype(problem.EnergyAbove(z, bound))
+{
+  return problem.EnergyAbove(z, bound);
+}
+template <typename Problem>
+double TrialEnergy(const Problem& problem, const Eigen::VectorXd& z, double, long)
+{
+  return problem.Energy(z, nullptr);
+}
+} // namespace detail
+
 /// L-BFGS (two-loop recursion, memory 8) with a backtracking Armijo line search, at most `iterations` steps;
 /// stops early when a step no longer lowers the energy. A steepest-descent step (no curvature pairs yet) is
 /// tried from length 1 in z, or, with `unitSteepestStep`, from a step of unit length: where a stiff barrier (1/D
@@ -26,44 +43,46 @@ template <typename Problem>
 void MinimizeLBFGS(const Problem& problem, Eigen::VectorXd& z, int iterations, bool unitSteepestStep = false)
 {
   constexpr int memory = 8;
-  std::vector<Eigen::VectorXd> s, y;
-  std::vector<double> rho;
-  Eigen::VectorXd gradient;
+  // The curvature pairs in a ring, oldest first from `oldest`: the vectors are allocated once per call.
+  std::vector<Eigen::VectorXd> s(memory + 1), y(memory + 1);
+  double rho[memory + 1], alpha[memory + 1];
+  int oldest = 0, pairs = 0;
+  auto slot = [&](int k) { return (oldest + k) % (memory + 1); };
+  Eigen::VectorXd gradient, q, direction, next, nextGradient;
   double energy = problem.Energy(z, &gradient);
   for (int iteration = 0; iteration < iterations; ++iteration)
   {
-    Eigen::VectorXd q = gradient;
-    std::vector<double> alpha(s.size());
-    for (int k = static_cast<int>(s.size()) - 1; k >= 0; --k)
+    q = gradient;
+    for (int k = pairs - 1; k >= 0; --k)
     {
-      alpha[k] = rho[k] * s[k].dot(q);
-      q -= alpha[k] * y[k];
+      alpha[k] = rho[slot(k)] * s[slot(k)].dot(q);
+      q -= alpha[k] * y[slot(k)];
     }
-    if (!s.empty())
+    if (pairs > 0)
     {
-      q *= s.back().dot(y.back()) / y.back().squaredNorm();
+      q *= s[slot(pairs - 1)].dot(y[slot(pairs - 1)]) / y[slot(pairs - 1)].squaredNorm();
     }
-    for (size_t k = 0; k < s.size(); ++k)
+    for (int k = 0; k < pairs; ++k)
     {
-      q += s[k] * (alpha[k] - rho[k] * y[k].dot(q));
+      q += s[slot(k)] * (alpha[k] - rho[slot(k)] * y[slot(k)].dot(q));
     }
-    Eigen::VectorXd direction = -q;
+    direction = -q;
     if (direction.dot(gradient) >= 0.0)
     {
       direction = -gradient;
-      s.clear();
-      y.clear();
-      rho.clear();
+      pairs = 0;
     }
-    double step = unitSteepestStep && s.empty() ? 1.0 / std::max(gradient.norm(), 1e-300) : 1.0;
-    Eigen::VectorXd next, nextGradient;
+    double step = unitSteepestStep && pairs == 0 ? 1.0 / std::max(gradient.norm(), 1e-300) : 1.0;
     double nextEnergy = energy;
     bool accepted = false;
-    for (int trial = 0; trial < 40; ++trial, step *= 0.5)
+    int trial = 0;
+    // The gradient only where it is needed: at the first trial point (usually accepted), else at the accepted one.
+    for (; trial < 40; ++trial, step *= 0.5)
     {
       next = z + step * direction;
-      nextEnergy = problem.Energy(next, &nextGradient);
-      if (std::isfinite(nextEnergy) && nextEnergy <= energy + 1e-4 * step * direction.dot(gradient))
+      const double bound = energy + 1e-4 * step * direction.dot(gradient);
+      nextEnergy = trial == 0 ? problem.Energy(next, &nextGradient) : detail::TrialEnergy(problem, next, bound, 0);
+      if (std::isfinite(nextEnergy) && nextEnergy <= bound)
       {
         accepted = true;
         break;
@@ -73,22 +92,29 @@ void MinimizeLBFGS(const Problem& problem, Eigen::VectorXd& z, int iterations, b
     {
       return;
     }
-    const Eigen::VectorXd ds = next - z, dy = nextGradient - gradient;
-    if (ds.dot(dy) > 1e-16)
+    if (trial > 0)
     {
-      s.push_back(ds);
-      y.push_back(dy);
-      rho.push_back(1.0 / ds.dot(dy));
-      if (static_cast<int>(s.size()) > memory)
+      nextEnergy = problem.Energy(next, &nextGradient);
+    }
+    const int free = slot(pairs);
+    s[free] = next - z;
+    y[free] = nextGradient - gradient;
+    const double curvature = s[free].dot(y[free]);
+    if (curvature > 1e-16)
+    {
+      rho[free] = 1.0 / curvature;
+      if (pairs == memory)
       {
-        s.erase(s.begin());
-        y.erase(y.begin());
-        rho.erase(rho.begin());
+        oldest = (oldest + 1) % (memory + 1);
+      }
+      else
+      {
+        ++pairs;
       }
     }
     const double change = energy - nextEnergy;
-    z = next;
-    gradient = nextGradient;
+    z.swap(next);
+    gradient.swap(nextGradient);
     energy = nextEnergy;
     if (change <= 1e-12 * std::abs(energy))
     {

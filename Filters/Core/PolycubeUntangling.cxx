@@ -149,8 +149,14 @@ struct PatchProblem
     return Eigen::Vector2d(extended[tri.Slot[k][0]], tri.Sign * extended[tri.Slot[k][1]]);
   }
 
+  /// The energy, or, as soon as the partial sum of the triangles' (positive) terms exceeds `bound`, that sum.
+  double EnergyAbove(const Eigen::VectorXd& z, double bound) const
+  {
+    return this->Energy(z, nullptr, nullptr, nullptr, bound);
+  }
+
   double Energy(const Eigen::VectorXd& z, Eigen::VectorXd* gradient, double* minimumDeterminant = nullptr,
-    int* inverted = nullptr) const
+    int* inverted = nullptr, double bound = std::numeric_limits<double>::infinity()) const
   {
     const Eigen::Index n = z.size();
     const double* e = this->Extend(z);
@@ -182,6 +188,10 @@ struct PatchProblem
       energy += tri.Area * numerator / chi;
       if (!gradient)
       {
+        if (energy > bound)
+        {
+          return energy;
+        }
         continue;
       }
       const double chiPrime = 0.5 * (1.0 + d / root);
