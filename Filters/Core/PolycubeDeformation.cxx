@@ -158,6 +158,9 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
   const Eigen::Vector3d p0(mesh.Points[0][0], mesh.Points[0][1], mesh.Points[0][2]);
   const Eigen::Vector3d pinned = rotation(topology.GetVertexTriangles().RowBegin(0)[0]) * p0;
 
+  // Four entries per edge equation, three equations per triangle; the buffer serves the three axes.
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(12 * static_cast<size_t>(nt) + 4 * targets.size() + 1);
   // Per axis: one unknown per chart plane (union-find over the vertices of ±d triangles) or free vertex, unless
   // the anchor holds it; then the normal equations of the edge fit, the anchored values moved to the right.
   for (int d = 0; d < 3; ++d)
@@ -207,7 +210,7 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
       unknown[v] = ofRoot[root];
     }
     auto value = [&](int v) { return heldValue[planes.Find(v)]; };
-    std::vector<Eigen::Triplet<double>> triplets;
+    triplets.clear();
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(count);
     // One equation x_b − x_a = target, weighted.
     auto equation = [&](int i, int j, double w, double target) {
