@@ -648,7 +648,10 @@ int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, cons
         toSolve.push_back(p);
       }
     }
-    // The patches share no vertex: their layouts are independent, and each reads only its own part of x.
+    // The patches share no vertex: their layouts are independent, and each reads only its own part of x. The
+    // largest first, so that no thread is left alone with a large one at the end.
+    std::stable_sort(toSolve.begin(), toSolve.end(),
+      [&](int a, int b) { return patches[a].size() > patches[b].size(); });
     std::vector<std::vector<double>> solved(toSolve.size());
     ParallelFor(static_cast<int>(toSolve.size()), [&](int i) {
       const int p = toSolve[i];
