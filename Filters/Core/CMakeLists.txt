@@ -37,3 +37,12 @@ target_compile_options(PolycubeHexCore PRIVATE -Wall -Wextra)
 # GCC 12 warns about std::set internals instantiated by CGAL's edge collapse (-Wdangling-pointer): a false
 # positive in library code, silenced for that one file.
 set_source_files_properties(MeanCurvatureSkeleton.cxx PROPERTIES COMPILE_OPTIONS "-Wno-dangling-pointer")
+# The patch energy's kernel has AVX-512 and AVX2 clones (PolycubeUntangling.cxx). Without contraction into fused
+# multiply-adds, which those instruction sets would allow, every clone gives the baseline's bits; without errno
+# from sqrt (its arguments are never negative there) and without CGAL's -frounding-math (which only CGAL's
+# interval arithmetic in MeanCurvatureSkeleton.cxx needs; here it makes every sqrt a barrier), its loop
+# vectorizes.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(PolycubeUntangling.cxx PROPERTIES
+    COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-rounding-math")
+endif()

@@ -103,6 +103,91 @@ double ChebyshevCentre(const std::vector<Constraint>& constraints, int m, double
   return bestR;
 }
 
+// The per-triangle part of PatchProblem::Energy over triangles [begin, end) of the arrays (structure of arrays,
+// so that the compiler vectorizes it): each triangle's energy term and determinant, and with `gradient` its
+// six corner derivatives. The arithmetic is written out in the order Eigen's 2 × 2 expressions evaluate it,
+// and it is compiled without contracting a·b + c into fused multiply-adds (CMakeLists.txt), so that every
+// instruction set gives the same bits as the scalar code. Clones for AVX-512 and AVX2 are picked at load time.
+struct TriangleArrays
+{
+  std::vector<int> Slots[6]; // corner k's u and v slots: 2k, 2k + 1
+  std::vector<double> Sign, I00, I01, I10, I11, Area;
+  std::vector<double> Term, Determinant, Derivative[6];
+};
+
+// Restrict-qualified parameters (not locals) let GCC vectorize the loop, gathers included; inlined into each
+// clone of EvaluateTriangles so that it is compiled for that clone's instruction set.
+template <bool Gradient>
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+inline void EvaluateTriangleRange(const double* __restrict e, const int* __restrict s0, const int* __restrict s1,
+  const int* __restrict s2, const int* __restrict s3, const int* __restrict s4, const int* __restrict s5,
+  const double* __restrict sign, const double* __restrict i00, const double* __restrict i01,
+  const double* __restrict i10, const double* __restrict i11, const double* __restrict area,
+  double* __restrict term, double* __restrict det, double* __restrict g0, double* __restrict g1,
+  double* __restrict g2, double* __restrict g3, double* __restrict g4, double* __restrict g5, double epsilon,
+  int begin, int end)
+{
+  const double epsilon2 = epsilon * epsilon;
+  for (int t = begin; t < end; ++t)
+  {
+    const double p0x = e[s0[t]], p0y = sign[t] * e[s1[t]];
+    const double p1x = e[s2[t]], p1y = sign[t] * e[s3[t]];
+    const double p2x = e[s4[t]], p2y = sign[t] * e[s5[t]];
+    const double e00 = p1x - p0x, e10 = p1y - p0y, e01 = p2x - p0x, e11 = p2y - p0y;
+    const double j00 = e00 * i00[t] + e01 * i10[t], j01 = e00 * i01[t] + e01 * i11[t];
+    const double j10 = e10 * i00[t] + e11 * i10[t], j11 = e10 * i01[t] + e11 * i11[t];
+    const double d = j00 * j11 - j10 * j01;
+    const double root = std::sqrt(epsilon2 + d * d);
+    const double chi = 0.5 * (d + root);
+    const double numerator = ((j00 * j00 + j01 * j01) + (j10 * j10 + j11 * j11)) + d * d + 1.0;
+    term[t] = area[t] * numerator / chi;
+    det[t] = d;
+    if (Gradient)
+    {
+      const double chiPrime = 0.5 * (1.0 + d / root);
+      // The cofactor matrix of J is (j11, −j10; −j01, j00).
+      const double twoD = 2.0 * d, q = numerator * chiPrime / (chi * chi);
+      const double dj00 = area[t] * ((2.0 * j00 + twoD * j11) / chi - q * j11);
+      const double dj01 = area[t] * ((2.0 * j01 + twoD * -j10) / chi - q * -j10);
+      const double dj10 = area[t] * ((2.0 * j10 + twoD * -j01) / chi - q * -j01);
+      const double dj11 = area[t] * ((2.0 * j11 + twoD * j00) / chi - q * j00);
+      const double de00 = dj00 * i00[t] + dj01 * i01[t], de01 = dj00 * i10[t] + dj01 * i11[t];
+      const double de10 = dj10 * i00[t] + dj11 * i01[t], de11 = dj10 * i10[t] + dj11 * i11[t];
+      g0[t] = -de00 - de01;
+      g1[t] = sign[t] * (-de10 - de11);
+      g2[t] = de00;
+      g3[t] = sign[t] * de10;
+      g4[t] = de01;
+      g5[t] = sign[t] * de11;
+    }
+  }
+}
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+void EvaluateTriangles(TriangleArrays& a, const double* e, double epsilon, bool gradient, int begin, int end)
+{
+  if (gradient)
+  {
+    EvaluateTriangleRange<true>(e, a.Slots[0].data(), a.Slots[1].data(), a.Slots[2].data(), a.Slots[3].data(),
+      a.Slots[4].data(), a.Slots[5].data(), a.Sign.data(), a.I00.data(), a.I01.data(), a.I10.data(), a.I11.data(),
+      a.Area.data(), a.Term.data(), a.Determinant.data(), a.Derivative[0].data(), a.Derivative[1].data(),
+      a.Derivative[2].data(), a.Derivative[3].data(), a.Derivative[4].data(), a.Derivative[5].data(), epsilon,
+      begin, end);
+  }
+  else
+  {
+    EvaluateTriangleRange<false>(e, a.Slots[0].data(), a.Slots[1].data(), a.Slots[2].data(), a.Slots[3].data(),
+      a.Slots[4].data(), a.Slots[5].data(), a.Sign.data(), a.I00.data(), a.I01.data(), a.I10.data(), a.I11.data(),
+      a.Area.data(), a.Term.data(), a.Determinant.data(), a.Derivative[0].data(), a.Derivative[1].data(),
+      a.Derivative[2].data(), a.Derivative[3].data(), a.Derivative[4].data(), a.Derivative[5].data(), epsilon,
+      begin, end);
+  }
+}
+
 // Garanzha et al. 2021, "Foldover-free maps in 50 lines of code": per triangle, with J the Jacobian of the map
 // from the input triangle (flattened isometrically) to its place in the chart's plane, D = det J and
 // χ(D) = (D + sqrt(ε² + D²)) / 2, the energy A (tr JᵀJ + (D² + 1)) / χ(D); minimized while ε shrinks, it
@@ -155,6 +240,40 @@ struct PatchProblem
     return this->Energy(z, nullptr, nullptr, nullptr, bound);
   }
 
+  mutable TriangleArrays Arrays; // the triangles as arrays (Prepare), and per-triangle scratch
+
+  /// Copies the triangles into the arrays that Energy reads: once, after they are final.
+  void Prepare()
+  {
+    const size_t n = this->Triangles.size();
+    TriangleArrays& a = this->Arrays;
+    for (int k = 0; k < 6; ++k)
+    {
+      a.Slots[k].resize(n);
+      a.Derivative[k].resize(n);
+    }
+    for (std::vector<double>* v : { &a.Sign, &a.I00, &a.I01, &a.I10, &a.I11, &a.Area, &a.Term, &a.Determinant })
+    {
+      v->resize(n);
+    }
+    for (size_t t = 0; t < n; ++t)
+    {
+      const Triangle& tri = this->Triangles[t];
+      for (int k = 0; k < 3; ++k)
+      {
+        a.Slots[2 * k][t] = tri.Slot[k][0];
+        a.Slots[2 * k + 1][t] = tri.Slot[k][1];
+      }
+      a.Sign[t] = tri.Sign;
+      a.I00[t] = tri.Inverse(0, 0);
+      a.I01[t] = tri.Inverse(0, 1);
+      a.I10[t] = tri.Inverse(1, 0);
+      a.I11[t] = tri.Inverse(1, 1);
+      a.Area[t] = tri.Area;
+    }
+  }
+
+  /// Precondition: Prepare() was called after the last change to Triangles.
   double Energy(const Eigen::VectorXd& z, Eigen::VectorXd* gradient, double* minimumDeterminant = nullptr,
     int* inverted = nullptr, double bound = std::numeric_limits<double>::infinity()) const
   {
@@ -168,43 +287,33 @@ struct PatchProblem
     int count = 0;
     double energy = 0.0;
     double worst = std::numeric_limits<double>::infinity();
-    for (const Triangle& tri : this->Triangles)
+    const TriangleArrays& a = this->Arrays;
+    const int triangles = static_cast<int>(this->Triangles.size());
+    // In blocks: the terms of a block at once, then summed (and scattered) in triangle order, so that the bound
+    // can stop the sum early.
+    constexpr int Block = 256;
+    for (int begin = 0; begin < triangles; begin += Block)
     {
-      Eigen::Vector2d p[3];
-      for (int k = 0; k < 3; ++k)
+      const int end = std::min(triangles, begin + Block);
+      EvaluateTriangles(this->Arrays, e, this->Epsilon, gradient != nullptr, begin, end);
+      for (int t = begin; t < end; ++t)
       {
-        p[k] = Corner(e, tri, k);
-      }
-      Eigen::Matrix2d edges;
-      edges.col(0) = p[1] - p[0];
-      edges.col(1) = p[2] - p[0];
-      const Eigen::Matrix2d j = edges * tri.Inverse;
-      const double d = j.determinant();
-      worst = std::min(worst, d);
-      count += d <= 0.0 ? 1 : 0;
-      const double root = std::sqrt(this->Epsilon * this->Epsilon + d * d);
-      const double chi = 0.5 * (d + root);
-      const double numerator = j.squaredNorm() + d * d + 1.0;
-      energy += tri.Area * numerator / chi;
-      if (!gradient)
-      {
-        if (energy > bound)
+        const double d = a.Determinant[t];
+        worst = std::min(worst, d);
+        count += d <= 0.0 ? 1 : 0;
+        energy += a.Term[t];
+        if (!gradient)
         {
-          return energy;
+          if (energy > bound)
+          {
+            return energy;
+          }
+          continue;
         }
-        continue;
-      }
-      const double chiPrime = 0.5 * (1.0 + d / root);
-      Eigen::Matrix2d cofactor;
-      cofactor << j(1, 1), -j(1, 0), -j(0, 1), j(0, 0);
-      const Eigen::Matrix2d dj =
-        tri.Area * ((2.0 * j + 2.0 * d * cofactor) / chi - numerator * chiPrime / (chi * chi) * cofactor);
-      const Eigen::Matrix2d de = dj * tri.Inverse.transpose();
-      const Eigen::Vector2d corner[3] = { -de.col(0) - de.col(1), de.col(0), de.col(1) };
-      for (int k = 0; k < 3; ++k)
-      {
-        g[tri.Slot[k][0]] += corner[k][0];
-        g[tri.Slot[k][1]] += tri.Sign * corner[k][1];
+        for (int k = 0; k < 6; ++k)
+        {
+          g[a.Slots[k][t]] += a.Derivative[k][t];
+        }
       }
     }
     if (gradient)
@@ -486,6 +595,7 @@ std::vector<double> LayOutPatch(const TriangleMesh& mesh, const std::vector<int>
   {
     tri.Inverse /= scale;
   }
+  problem.Prepare();
   double minimum = 0.0;
   double energy = problem.Energy(z, nullptr, &minimum);
   problem.Epsilon = std::max(1e-3, 2.0 * std::abs(minimum));
