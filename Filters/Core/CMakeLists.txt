@@ -1,5 +1,18 @@
 # VTK-free algorithms on plain arrays and Eigen. Static and position independent: linked into the VTK
 # module (and so into the ParaView plugin) and into the unit tests, never installed on its own.
+
+# CGAL lives in this one file, compiled with CGAL's usage requirements (among them -frounding-math, which its
+# interval arithmetic needs and which would keep the rest of the core from vectorizing); the core takes its
+# object file and CGAL's libraries, not its compile flags.
+add_library(PolycubeHexSkeleton OBJECT MeanCurvatureSkeleton.cxx)
+set_target_properties(PolycubeHexSkeleton PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(PolycubeHexSkeleton PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(PolycubeHexSkeleton PRIVATE Eigen3::Eigen CGAL::CGAL CGAL::Eigen3_support)
+target_compile_options(PolycubeHexSkeleton PRIVATE -Wall -Wextra)
+# GCC 12 warns about std::set internals instantiated by CGAL's edge collapse (-Wdangling-pointer): a false
+# positive in library code, silenced for that one file.
+set_source_files_properties(MeanCurvatureSkeleton.cxx PROPERTIES COMPILE_OPTIONS "-Wno-dangling-pointer")
+
 add_library(PolycubeHexCore STATIC
   BoundaryEnhancedCVT.cxx
   CubeAlignment.cxx
@@ -10,7 +23,6 @@ add_library(PolycubeHexCore STATIC
   HexUntangling.cxx
   KMedoids.cxx
   LabelSpace.cxx
-  MeanCurvatureSkeleton.cxx
   ParametricMapping.cxx
   Pillowing.cxx
   Polycube.cxx
@@ -31,18 +43,12 @@ add_library(PolycubeHexCore STATIC
 set_target_properties(PolycubeHexCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(PolycubeHexCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 find_package(Threads REQUIRED) # Parallel.h
-target_link_libraries(PolycubeHexCore PUBLIC Eigen3::Eigen PRIVATE Spectra::Spectra CGAL::CGAL CGAL::Eigen3_support
+target_link_libraries(PolycubeHexCore PUBLIC Eigen3::Eigen PRIVATE Spectra::Spectra PolycubeHexSkeleton
   Threads::Threads)
 target_compile_options(PolycubeHexCore PRIVATE -Wall -Wextra)
-# GCC 12 warns about std::set internals instantiated by CGAL's edge collapse (-Wdangling-pointer): a false
-# positive in library code, silenced for that one file.
-set_source_files_properties(MeanCurvatureSkeleton.cxx PROPERTIES COMPILE_OPTIONS "-Wno-dangling-pointer")
 # The patch energy's kernel has AVX-512 and AVX2 clones (PolycubeUntangling.cxx). Without contraction into fused
 # multiply-adds, which those instruction sets would allow, every clone gives the baseline's bits; without errno
-# from sqrt (its arguments are never negative there) and without CGAL's -frounding-math (which only CGAL's
-# interval arithmetic in MeanCurvatureSkeleton.cxx needs; here it makes every sqrt a barrier), its loop
-# vectorizes.
+# from sqrt (its arguments are never negative there), its loop vectorizes.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(PolycubeUntangling.cxx PROPERTIES
-    COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-rounding-math")
+  set_source_files_properties(PolycubeUntangling.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
 endif()
