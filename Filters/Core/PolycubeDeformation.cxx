@@ -1,5 +1,6 @@
 #include "PolycubeDeformation.h"
 
+#include "Parallel.h"
 #include "PolycubeLabeling.h"
 #include "PolycubeUntangling.h"
 #include "SegmentConnectivity.h"
@@ -158,13 +159,17 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
   const Eigen::Vector3d p0(mesh.Points[0][0], mesh.Points[0][1], mesh.Points[0][2]);
   const Eigen::Vector3d pinned = rotation(topology.GetVertexTriangles().RowBegin(0)[0]) * p0;
 
-  // Four entries per edge equation, three equations per triangle; the buffer serves the three axes.
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(12 * static_cast<size_t>(nt) + 4 * targets.size() + 1);
   // Per axis: one unknown per chart plane (union-find over the vertices of ±d triangles) or free vertex, unless
-  // the anchor holds it; then the normal equations of the edge fit, the anchored values moved to the right.
-  for (int d = 0; d < 3; ++d)
-  {
+  // the anchor holds it; then the normal equations of the edge fit, the anchored values moved to the right. The
+  // three axes are independent: they are solved in parallel, each into its own column.
+  std::vector<double> columns[3];
+  char solved[3] = { 1, 1, 1 };
+  ParallelFor(3, [&](int d) {
+    std::vector<double>& column = columns[d];
+    column.resize(np);
+    // Four entries per edge equation, three equations per triangle.
+    std::vector<Eigen::Triplet<double>> triplets;
+    triplets.reserve(12 * static_cast<size_t>(nt) + 4 * targets.size() + 1);
     UnionFind planes(np);
     for (int t = 0; t < nt; ++t)
     {
@@ -191,8 +196,8 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
         const double value = (*anchor->Coordinates)[v][d];
         if (ofRoot[root] == Held && std::abs(heldValue[root] - value) > tolerance)
         {
-          result.Solved = false; // two anchored planes merged into one chart
-          return result;
+          solved[d] = 0; // two anchored planes merged into one chart
+          return;
         }
         ofRoot[root] = Held;
         heldValue[root] = value;
@@ -210,7 +215,6 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
       unknown[v] = ofRoot[root];
     }
     auto value = [&](int v) { return heldValue[planes.Find(v)]; };
-    triplets.clear();
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(count);
     // One equation x_b − x_a = target, weighted.
     auto equation = [&](int i, int j, double w, double target) {
@@ -274,15 +278,24 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
       Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
       if (solver.info() != Eigen::Success)
       {
-        result.Solved = false;
-        return result;
+        solved[d] = 0;
+        return;
       }
       x = solver.solve(rhs);
     }
     for (int v = 0; v < np; ++v)
     {
-      result.Coordinates[v][d] = unknown[v] >= 0 ? x[unknown[v]] : value(v);
+      column[v] = unknown[v] >= 0 ? x[unknown[v]] : value(v);
     }
+  });
+  if (!solved[0] || !solved[1] || !solved[2])
+  {
+    result.Solved = false;
+    return result;
+  }
+  for (int v = 0; v < np; ++v)
+  {
+    result.Coordinates[v] = { columns[0][v], columns[1][v], columns[2][v] };
   }
 
   const double diagonal = BoundingBoxDiagonal(result.Coordinates);
