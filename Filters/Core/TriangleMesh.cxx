@@ -155,23 +155,33 @@ CompressedRows MeshTopology::VertexRings(int omega) const
 
 CompressedRows MeshTopology::TriangleRings(int omega) const
 {
-  // Triangles sharing at least one vertex.
+  // Triangles sharing at least one vertex, each row sorted: the triangles around the three corners, merged.
   const int nt = this->NumberOfTriangles();
-  std::vector<std::pair<int, int>> pairs;
-  for (int v = 0; v < this->NumPoints; ++v)
+  CompressedRows vertexSharing;
+  vertexSharing.Offsets.reserve(nt + 1);
+  vertexSharing.Indices.reserve(13 * static_cast<size_t>(nt));
+  std::vector<int> row;
+  for (int t = 0; t < nt; ++t)
   {
-    for (const int* a = this->VertexTriangles.RowBegin(v); a != this->VertexTriangles.RowEnd(v); ++a)
+    row.clear();
+    // The endpoints of two of its edges are its three corners (one of them twice).
+    const std::array<int, 2>& a = this->EdgeVertices[this->TriangleEdgeIds[t][0]];
+    const std::array<int, 2>& b = this->EdgeVertices[this->TriangleEdgeIds[t][1]];
+    for (int v : { a[0], a[1], b[0], b[1] })
     {
-      for (const int* b = this->VertexTriangles.RowBegin(v); b != this->VertexTriangles.RowEnd(v); ++b)
+      for (const int* u = this->VertexTriangles.RowBegin(v); u != this->VertexTriangles.RowEnd(v); ++u)
       {
-        if (*a != *b)
+        if (*u != t)
         {
-          pairs.emplace_back(*a, *b);
+          row.push_back(*u);
         }
       }
     }
+    std::sort(row.begin(), row.end());
+    row.erase(std::unique(row.begin(), row.end()), row.end());
+    vertexSharing.Indices.insert(vertexSharing.Indices.end(), row.begin(), row.end());
+    vertexSharing.Offsets.push_back(static_cast<int>(vertexSharing.Indices.size()));
   }
-  CompressedRows vertexSharing = CompressedRowsFromPairs(nt, pairs, true);
   return RingNeighborhoods(vertexSharing, omega);
 }
 
