@@ -92,11 +92,41 @@ CompressedRows RestrictRings(const CompressedRows& rings, const std::vector<int>
 }
 } // namespace
 
+namespace
+{
+// What a pass needs of the surface besides its points: its connectivity and the CVT's triangle neighbourhoods
+// depend on the triangles only, and are shared by every pass, posed or not.
+struct SurfaceConnectivity
+{
+  SurfaceConnectivity(const TriangleMesh& mesh, int ringSize)
+    : Topology(mesh)
+    , Rings(Topology.TriangleRings(ringSize))
+  {
+  }
+  MeshTopology Topology;
+  CompressedRows Rings;
+};
+
+PolycubeResult ConstructPolycubeOn(const TriangleMesh& mesh, const SurfaceConnectivity& connectivity,
+  const std::vector<Eigen::Matrix3d>& labelSpace, const std::vector<int>& segments,
+  const PolycubeParameters& parameters, const ProgressCallback& progress);
+} // namespace
+
 PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eigen::Matrix3d>& labelSpace,
   const std::vector<int>& segments, const PolycubeParameters& parameters, const ProgressCallback& progress)
 {
+  return ConstructPolycubeOn(mesh, SurfaceConnectivity(mesh, parameters.RingSize), labelSpace, segments,
+    parameters, progress);
+}
+
+namespace
+{
+PolycubeResult ConstructPolycubeOn(const TriangleMesh& mesh, const SurfaceConnectivity& connectivity,
+  const std::vector<Eigen::Matrix3d>& labelSpace, const std::vector<int>& segments,
+  const PolycubeParameters& parameters, const ProgressCallback& progress)
+{
   const int nt = mesh.NumberOfTriangles();
-  const MeshTopology topology(mesh);
+  const MeshTopology& topology = connectivity.Topology;
   const WeightedGraph triangles = TriangleGraph(mesh, topology);
   const std::vector<Vec3> worldNormals = TriangleNormals(mesh);
   Eigen::MatrixXd normals(nt, 3);
@@ -105,7 +135,7 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
     const Eigen::Vector3d n(worldNormals[t][0], worldNormals[t][1], worldNormals[t][2]);
     normals.row(t) = (labelSpace.empty() ? n : Eigen::Vector3d(labelSpace[t] * n)).transpose();
   }
-  const CompressedRows rings = topology.TriangleRings(parameters.RingSize);
+  const CompressedRows& rings = connectivity.Rings;
   CVTParameters cvt;
   cvt.Eta = parameters.Lambda;
   cvt.Tolerance = parameters.Tolerance;
@@ -356,8 +386,6 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
   return result;
 }
 
-namespace
-{
 // Thrown by a progress callback to stop a pass whose result is no longer wanted.
 struct PassCancelled
 {
@@ -414,16 +442,18 @@ PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std
 {
   usedLabelSpace = !labelSpace.empty();
   const ProgressCallback firstHalf = [&](double f) { ReportProgress(progress, 0.5 * f); };
+  const SurfaceConnectivity connectivity(mesh, parameters.RingSize);
   PolycubeResult result;
   if (labelSpace.empty())
   {
-    result = ConstructPolycube(mesh, labelSpace, segments, parameters, firstHalf);
+    result = ConstructPolycubeOn(mesh, connectivity, labelSpace, segments, parameters, firstHalf);
   }
   else
   {
     auto passes = SideBySide(
-      [&](const ProgressCallback& r) { return ConstructPolycube(mesh, labelSpace, segments, parameters, r); },
-      [&](const ProgressCallback& r) { return ConstructPolycube(mesh, {}, segments, parameters, r); }, firstHalf);
+      [&](const ProgressCallback& r) { return ConstructPolycubeOn(mesh, connectivity, labelSpace, segments, parameters, r); },
+      [&](const ProgressCallback& r) { return ConstructPolycubeOn(mesh, connectivity, {}, segments, parameters, r); },
+      firstHalf);
     result = std::move(passes.first);
     if (!result.Valid && passes.second.Valid)
     {
@@ -455,7 +485,7 @@ PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std
       const Eigen::Vector3d q = poses[k] * Eigen::Vector3d(p.data());
       p = { q[0], q[1], q[2] };
     }
-    PolycubeResult attempt = ConstructPolycube(posed, {}, segments, parameters, report);
+    PolycubeResult attempt = ConstructPolycubeOn(posed, connectivity, {}, segments, parameters, report);
     attempt.Frame = poses[k];
     return attempt;
   };
