@@ -165,16 +165,16 @@ int RepairLabeling(const MeshTopology& topology, const WeightedGraph& triangles,
       bool flipped = false;
       for (int t = 0; t < static_cast<int>(labels.size()); ++t)
       {
-        std::map<int, int> votes;
+        int votes[6] = { 0, 0, 0, 0, 0, 0 };
         for (const int* u = edgeNeighbours.RowBegin(t); u != edgeNeighbours.RowEnd(t); ++u)
         {
           ++votes[labels[*u]];
         }
-        for (const auto& vote : votes)
+        for (int label = 0; label < 6; ++label)
         {
-          if (vote.first != labels[t] && vote.second >= 2)
+          if (label != labels[t] && votes[label] >= 2)
           {
-            labels[t] = vote.first;
+            labels[t] = label;
             flipped = true;
             break;
           }
