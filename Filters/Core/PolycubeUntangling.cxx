@@ -220,12 +220,14 @@ struct PatchProblem
   const double* Extend(const Eigen::VectorXd& z) const
   {
     const Eigen::Index n = z.size();
-    this->Extended.resize(n + static_cast<Eigen::Index>(this->FixedValues.size()));
-    this->Extended.head(n) = z;
-    for (size_t i = 0; i < this->FixedValues.size(); ++i)
+    const Eigen::Index fixed = static_cast<Eigen::Index>(this->FixedValues.size());
+    if (this->Extended.size() != n + fixed)
     {
-      this->Extended[n + static_cast<Eigen::Index>(i)] = this->FixedValues[i];
+      // The fixed values once: nothing but this function writes the vector, and z only its head.
+      this->Extended.resize(n + fixed);
+      this->Extended.tail(fixed) = Eigen::Map<const Eigen::VectorXd>(this->FixedValues.data(), fixed);
     }
+    this->Extended.head(n) = z;
     return this->Extended.data();
   }
 
