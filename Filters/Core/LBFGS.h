@@ -4,7 +4,9 @@
  * patches, hex meshes).
  *
  * Problem: `double Energy(const Eigen::VectorXd& z, Eigen::VectorXd* gradient) const`, the gradient written
- * when asked; an infinite or NaN energy is a barrier the line search backs away from.
+ * when asked; an infinite or NaN energy is a barrier the line search backs away from. Optionally
+ * `double EnergyAbove(const Eigen::VectorXd& z, double bound) const`: the energy, or any value above `bound` as
+ * soon as it is known to exceed it (a rejected trial point needs no more). Either way the iterates are the same.
  */
 #ifndef PolycubeHex_LBFGS_h
 #define PolycubeHex_LBFGS_h
@@ -20,8 +22,8 @@ namespace polycubehex
 
 namespace detail
 {
-// The energy at a trial point where only the comparison with `bound` matters: a problem with EnergyAbove(z,
-// bound) may stop summing, returning any value above the bound, once its partial sum exceeds it.
+// The energy at a trial point where only the comparison with `bound` matters: EnergyAbove when the problem
+// has it (overload resolution prefers the int parameter), Energy without the gradient otherwise.
 template <typename Problem>
 auto TrialEnergy(const Problem& problem, const Eigen::VectorXd& z, double bound, int)
   -> decltype(problem.EnergyAbove(z, bound))
