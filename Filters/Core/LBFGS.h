@@ -75,6 +75,7 @@ void MinimizeLBFGS(const Problem& problem, Eigen::VectorXd& z, int iterations, b
       pairs = 0;
     }
     double step = unitSteepestStep && pairs == 0 ? 1.0 / std::max(gradient.norm(), 1e-300) : 1.0;
+    const double slope = direction.dot(gradient);
     double nextEnergy = energy;
     bool accepted = false;
     int trial = 0;
@@ -82,7 +83,7 @@ void MinimizeLBFGS(const Problem& problem, Eigen::VectorXd& z, int iterations, b
     for (; trial < 40; ++trial, step *= 0.5)
     {
       next = z + step * direction;
-      const double bound = energy + 1e-4 * step * direction.dot(gradient);
+      const double bound = energy + 1e-4 * step * slope;
       nextEnergy = trial == 0 ? problem.Energy(next, &nextGradient) : detail::TrialEnergy(problem, next, bound, 0);
       if (std::isfinite(nextEnergy) && nextEnergy <= bound)
       {

@@ -161,12 +161,9 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
 
   // Per axis: one unknown per chart plane (union-find over the vertices of ±d triangles) or free vertex, unless
   // the anchor holds it; then the normal equations of the edge fit, the anchored values moved to the right. The
-  // three axes are independent: they are solved in parallel, each into its own column.
-  std::vector<double> columns[3];
+  // three axes are independent: they are solved in parallel, each writing its own coordinate.
   char solved[3] = { 1, 1, 1 };
   ParallelFor(3, [&](int d) {
-    std::vector<double>& column = columns[d];
-    column.resize(np);
     // Four entries per edge equation, three equations per triangle.
     std::vector<Eigen::Triplet<double>> triplets;
     triplets.reserve(12 * static_cast<size_t>(nt) + 4 * targets.size() + 1);
@@ -285,17 +282,13 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
     }
     for (int v = 0; v < np; ++v)
     {
-      column[v] = unknown[v] >= 0 ? x[unknown[v]] : value(v);
+      result.Coordinates[v][d] = unknown[v] >= 0 ? x[unknown[v]] : value(v);
     }
   });
   if (!solved[0] || !solved[1] || !solved[2])
   {
     result.Solved = false;
     return result;
-  }
-  for (int v = 0; v < np; ++v)
-  {
-    result.Coordinates[v] = { columns[0][v], columns[1][v], columns[2][v] };
   }
 
   const double diagonal = BoundingBoxDiagonal(result.Coordinates);
