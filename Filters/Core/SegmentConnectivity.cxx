@@ -23,6 +23,17 @@ int Renumber(std::vector<int>& ids)
   }
   return static_cast<int>(number.size());
 }
+
+// The sets of `sets` as component numbers, numbered by smallest element. @return the number of components.
+int NumberedComponents(UnionFind& sets, int n, std::vector<int>& components)
+{
+  components.resize(n);
+  for (int i = 0; i < n; ++i)
+  {
+    components[i] = sets.Find(i);
+  }
+  return Renumber(components);
+}
 } // namespace
 
 WeightedGraph VertexGraph(const TriangleMesh& mesh, const MeshTopology& topology)
@@ -77,12 +88,7 @@ int LabelComponents(const WeightedGraph& graph, const std::vector<int>& labels, 
       sets.Join(e[0], e[1]);
     }
   }
-  components.resize(n);
-  for (int i = 0; i < n; ++i)
-  {
-    components[i] = sets.Find(i);
-  }
-  return Renumber(components);
+  return NumberedComponents(sets, n, components);
 }
 
 int LabelComponents(const CompressedRows& neighbours, const std::vector<int>& labels, std::vector<int>& components)
@@ -99,12 +105,7 @@ int LabelComponents(const CompressedRows& neighbours, const std::vector<int>& la
       }
     }
   }
-  components.resize(n);
-  for (int i = 0; i < n; ++i)
-  {
-    components[i] = sets.Find(i);
-  }
-  return Renumber(components);
+  return NumberedComponents(sets, n, components);
 }
 
 double BoundaryLength(const WeightedGraph& graph, const std::vector<int>& labels)
