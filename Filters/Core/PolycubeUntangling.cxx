@@ -112,7 +112,13 @@ struct TriangleArrays
 {
   std::vector<int> Slots[6]; // corner k's u and v slots: 2k, 2k + 1
   std::vector<double> Sign, I00, I01, I10, I11, Area;
-  std::vector<double> Term, Determinant, Derivative[6];
+  std::vector<double> Term, Determinant;
+  // Per unknown, the (corner k, triangle t) derivatives that make its gradient, as k · n + t into the
+  // concatenated Derivative arrays, in the order of (t, k): summed in that order they give the bits of a scatter
+  // over the triangles, without writing the fixed values' gradients or reading back what was just stored.
+  std::vector<int> GatherOffsets, GatherIndices;
+  std::vector<double> Derivatives; // corner k's derivatives at [k · n, (k + 1) · n), n triangles
+  double* Derivative(int k) { return this->Derivatives.data() + k * this->Term.size(); }
 };
 
 // Restrict-qualified parameters (not locals) let GCC vectorize the loop, gathers included; inlined into each
@@ -174,17 +180,15 @@ void EvaluateTriangles(TriangleArrays& a, const double* e, double epsilon, bool 
   {
     EvaluateTriangleRange<true>(e, a.Slots[0].data(), a.Slots[1].data(), a.Slots[2].data(), a.Slots[3].data(),
       a.Slots[4].data(), a.Slots[5].data(), a.Sign.data(), a.I00.data(), a.I01.data(), a.I10.data(), a.I11.data(),
-      a.Area.data(), a.Term.data(), a.Determinant.data(), a.Derivative[0].data(), a.Derivative[1].data(),
-      a.Derivative[2].data(), a.Derivative[3].data(), a.Derivative[4].data(), a.Derivative[5].data(), epsilon,
-      begin, end);
+      a.Area.data(), a.Term.data(), a.Determinant.data(), a.Derivative(0), a.Derivative(1), a.Derivative(2),
+      a.Derivative(3), a.Derivative(4), a.Derivative(5), epsilon, begin, end);
   }
   else
   {
     EvaluateTriangleRange<false>(e, a.Slots[0].data(), a.Slots[1].data(), a.Slots[2].data(), a.Slots[3].data(),
       a.Slots[4].data(), a.Slots[5].data(), a.Sign.data(), a.I00.data(), a.I01.data(), a.I10.data(), a.I11.data(),
-      a.Area.data(), a.Term.data(), a.Determinant.data(), a.Derivative[0].data(), a.Derivative[1].data(),
-      a.Derivative[2].data(), a.Derivative[3].data(), a.Derivative[4].data(), a.Derivative[5].data(), epsilon,
-      begin, end);
+      a.Area.data(), a.Term.data(), a.Determinant.data(), a.Derivative(0), a.Derivative(1), a.Derivative(2),
+      a.Derivative(3), a.Derivative(4), a.Derivative(5), epsilon, begin, end);
   }
 }
 
@@ -207,7 +211,7 @@ struct PatchProblem
   std::vector<Triangle> Triangles;
   std::vector<double> FixedValues;
   double Epsilon = 1.0;
-  mutable Eigen::VectorXd Extended, ExtendedGradient; // scratch: one problem is evaluated by one thread at a time
+  mutable Eigen::VectorXd Extended; // scratch: one problem is evaluated by one thread at a time
 
   /// The slot of a fixed value.
   int Fix(int unknowns, double value)
@@ -245,15 +249,15 @@ struct PatchProblem
   mutable TriangleArrays Arrays; // the triangles as arrays (Prepare), and per-triangle scratch
 
   /// Copies the triangles into the arrays that Energy reads: once, after they are final.
-  void Prepare()
+  void Prepare(int unknowns)
   {
     const size_t n = this->Triangles.size();
     TriangleArrays& a = this->Arrays;
     for (int k = 0; k < 6; ++k)
     {
       a.Slots[k].resize(n);
-      a.Derivative[k].resize(n);
     }
+    a.Derivatives.resize(6 * n);
     for (std::vector<double>* v : { &a.Sign, &a.I00, &a.I01, &a.I10, &a.I11, &a.Area, &a.Term, &a.Determinant })
     {
       v->resize(n);
@@ -273,19 +277,41 @@ struct PatchProblem
       a.I11[t] = tri.Inverse(1, 1);
       a.Area[t] = tri.Area;
     }
+    a.GatherOffsets.assign(unknowns + 1, 0);
+    for (size_t t = 0; t < n; ++t)
+    {
+      for (int k = 0; k < 6; ++k)
+      {
+        if (a.Slots[k][t] < unknowns)
+        {
+          ++a.GatherOffsets[a.Slots[k][t] + 1];
+        }
+      }
+    }
+    for (int i = 0; i < unknowns; ++i)
+    {
+      a.GatherOffsets[i + 1] += a.GatherOffsets[i];
+    }
+    a.GatherIndices.resize(a.GatherOffsets[unknowns]);
+    std::vector<int> fill(a.GatherOffsets.begin(), a.GatherOffsets.end() - 1);
+    for (size_t t = 0; t < n; ++t)
+    {
+      for (int k = 0; k < 6; ++k)
+      {
+        const int slot = a.Slots[k][t];
+        if (slot < unknowns)
+        {
+          a.GatherIndices[fill[slot]++] = static_cast<int>(k * n + t);
+        }
+      }
+    }
   }
 
-  /// Precondition: Prepare() was called after the last change to Triangles.
+  /// Precondition: Prepare(z.size()) was called after the last change to Triangles.
   double Energy(const Eigen::VectorXd& z, Eigen::VectorXd* gradient, double* minimumDeterminant = nullptr,
     int* inverted = nullptr, double bound = std::numeric_limits<double>::infinity()) const
   {
-    const Eigen::Index n = z.size();
     const double* e = this->Extend(z);
-    if (gradient)
-    {
-      this->ExtendedGradient.setZero(this->Extended.size());
-    }
-    double* g = this->ExtendedGradient.data();
     int count = 0;
     double energy = 0.0;
     double worst = std::numeric_limits<double>::infinity();
@@ -304,23 +330,25 @@ struct PatchProblem
         worst = std::min(worst, d);
         count += d <= 0.0 ? 1 : 0;
         energy += a.Term[t];
-        if (!gradient)
+        if (!gradient && energy > bound)
         {
-          if (energy > bound)
-          {
-            return energy;
-          }
-          continue;
-        }
-        for (int k = 0; k < 6; ++k)
-        {
-          g[a.Slots[k][t]] += a.Derivative[k][t];
+          return energy;
         }
       }
     }
     if (gradient)
     {
-      *gradient = this->ExtendedGradient.head(n);
+      const Eigen::Index n = z.size();
+      gradient->resize(n);
+      for (Eigen::Index i = 0; i < n; ++i)
+      {
+        double sum = 0.0;
+        for (int j = a.GatherOffsets[i]; j < a.GatherOffsets[i + 1]; ++j)
+        {
+          sum += a.Derivatives[a.GatherIndices[j]];
+        }
+        (*gradient)[i] = sum;
+      }
     }
     if (minimumDeterminant)
     {
@@ -597,7 +625,7 @@ std::vector<double> LayOutPatch(const TriangleMesh& mesh, const std::vector<int>
   {
     tri.Inverse /= scale;
   }
-  problem.Prepare();
+  problem.Prepare(static_cast<int>(z.size()));
   double minimum = 0.0;
   double energy = problem.Energy(z, nullptr, &minimum);
   problem.Epsilon = std::max(1e-3, 2.0 * std::abs(minimum));
