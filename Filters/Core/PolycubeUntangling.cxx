@@ -113,9 +113,9 @@ struct TriangleArrays
   std::vector<int> Slots[6]; // corner k's u and v slots: 2k, 2k + 1
   std::vector<double> Sign, I00, I01, I10, I11, Area;
   std::vector<double> Term, Determinant;
-  // Per unknown, the (corner k, triangle t) derivatives that make its gradient, as k · n + t into the
-  // concatenated Derivative arrays, in the order of (t, k): summed in that order they give the bits of a scatter
-  // over the triangles, without writing the fixed values' gradients or reading back what was just stored.
+  // Per unknown, the (corner k, triangle t) derivatives that make its gradient, as indices k · n + t into
+  // Derivatives, ordered by t then k: summed in that order they give the bits of a scatter over the triangles,
+  // without writing the fixed values' gradients or reading back what was just stored.
   std::vector<int> GatherOffsets, GatherIndices;
   std::vector<double> Derivatives; // corner k's derivatives at [k · n, (k + 1) · n), n triangles
   double* Derivative(int k) { return this->Derivatives.data() + k * this->Term.size(); }
