@@ -3,7 +3,9 @@
 // skeleton (both passes when it falls back to world axes) and those per 25k triangles (the target: under 1),
 // charts, corners, validity and flipped triangles, for gHBECVT and HBECVT. The filter runs three times (its
 // output is the same each time); the stage seconds and "filter s" are the fastest run's, "slowest per 25k s"
-// is the slowest run's per 25k triangles, so that the spread of this VM shows beside the figure.
+// is the slowest run's per 25k triangles, so that the spread of this VM shows beside the figure, and "kept
+// pass per 25k s" is the fastest run's labeling + repair + deformation per 25k triangles: the issue's measure
+// of the target, narrower than the whole filter's.
 //   BenchmarkPolycube MODEL...
 #include "../Cxx/FilterTesting.h"
 #include "vtkCurveSkeleton.h"
@@ -28,9 +30,10 @@ int Field(vtkPolyData* data, const char* name)
 
 int main(int argc, char* argv[])
 {
-  std::printf("| model | triangles | skeleton s | labeling s | repair s | deformation s | filter s | per 25k tris s | slowest per 25k s | "
-              "frames | charts | corners | valid | flipped | HBECVT corners (valid) | why not valid |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---|\n");
+  std::printf("| model | triangles | skeleton s | labeling s | repair s | deformation s | filter s | per 25k tris s | "
+              "slowest per 25k s | kept pass per 25k s | frames | charts | corners | valid | flipped | "
+              "HBECVT corners (valid) | why not valid |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---|\n");
   for (int a = 1; a < argc; ++a)
   {
     const std::string path = argv[a];
@@ -75,11 +78,13 @@ int main(int argc, char* argv[])
     }
     const std::string name = path.substr(path.find_last_of('/') + 1);
     const double triangles = static_cast<double>(input->GetNumberOfCells());
-    std::printf("| %s | %.0f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %s | %d | %d | %s | %d | %d (%s) | %s |\n",
+    const double per25k = 25000.0 / triangles;
+    std::printf("| %s | %.0f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %s | %d | %d | %s | %d | %d (%s) "
+                "| %s |\n",
       name.c_str(), triangles, skeletonSeconds, stages[0], stages[1], stages[2], polycubeSeconds,
-      polycubeSeconds * 25000.0 / triangles, slowestSeconds * 25000.0 / triangles, Field(out, "UsedCurveSkeleton") ? "skeleton" : "world", Field(out, "NumberOfCharts"),
-      Field(out, "NumberOfCorners"),
-      Field(out, "PolycubeValid") ? "yes" : "no", Field(out, "FlippedTriangles"),
+      polycubeSeconds * per25k, slowestSeconds * per25k, (stages[0] + stages[1] + stages[2]) * per25k,
+      Field(out, "UsedCurveSkeleton") ? "skeleton" : "world", Field(out, "NumberOfCharts"),
+      Field(out, "NumberOfCorners"), Field(out, "PolycubeValid") ? "yes" : "no", Field(out, "FlippedTriangles"),
       Field(world->GetOutput(0), "NumberOfCorners"), Field(world->GetOutput(0), "PolycubeValid") ? "yes" : "no",
       why.c_str());
     std::fflush(stdout);
