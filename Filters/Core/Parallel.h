@@ -17,12 +17,31 @@
 namespace polycubehex
 {
 
-/// Calls task(i) for i in [0, n), on up to std::thread::hardware_concurrency() threads, and rethrows the first
-/// exception a task threw once all have finished.
+namespace detail
+{
+// How many computations of this process run side by side (CoreShare), each calling ParallelFor.
+inline std::atomic<int> SideBySideComputations{ 0 };
+} // namespace detail
+
+/// Held by each of several computations that run at once on their own threads (the polycube's two passes):
+/// while k of them hold one, each ParallelFor gets 1/k of the cores, since more threads than cores would only
+/// take turns on them. Results never depend on it (see above), only the time does.
+class CoreShare
+{
+public:
+  CoreShare() { ++detail::SideBySideComputations; }
+  ~CoreShare() { --detail::SideBySideComputations; }
+  CoreShare(const CoreShare&) = delete;
+  CoreShare& operator=(const CoreShare&) = delete;
+};
+
+/// Calls task(i) for i in [0, n), on up to std::thread::hardware_concurrency() threads (shared, see CoreShare),
+/// and rethrows the first exception a task threw once all have finished.
 template <typename Task>
 void ParallelFor(int n, const Task& task)
 {
-  const int threads = std::min<int>(n, std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = std::min(n, std::max(1, cores / std::max(1, detail::SideBySideComputations.load())));
   if (threads <= 1)
   {
     for (int i = 0; i < n; ++i)

@@ -3,6 +3,7 @@
 #include "CubeAlignment.h"
 #include "Curvature.h"
 #include "LabelSpace.h"
+#include "Parallel.h"
 #include "PolycubeDeformation.h"
 #include "PolycubeLabeling.h"
 #include "PolycubeUntangling.h"
@@ -445,6 +446,7 @@ std::pair<PolycubeResult, PolycubeResult> SideBySide(const Pass& first, const Pa
 {
   std::atomic<bool> cancelled(false);
   std::future<PolycubeResult> other = std::async(std::launch::async, [&]() {
+    const CoreShare share;
     try
     {
       return second([&](double) {
@@ -462,6 +464,7 @@ std::pair<PolycubeResult, PolycubeResult> SideBySide(const Pass& first, const Pa
   PolycubeResult result;
   try
   {
+    const CoreShare share;
     result = first(progress);
   }
   catch (...)
