@@ -27,6 +27,11 @@ constexpr double MaxPatchFlippedFraction = 0.02;
 constexpr int LengthRounds = 3;
 constexpr int MaxRelabelFlipped = 120;
 constexpr int MaxRelabelTrials = 16;
+// Measured on the six shared models (88 deformations, filter defaults): of a fit that flipped more than 100
+// triangles, the single-vertex untangling removed at most 68%; so a fit that flips four times more than a candidate
+// may keep, and more than four times that range's 100, is beyond its reach (HopelessFlips).
+constexpr int HopelessFlipFactor = 4;
+constexpr int MeasuredFlips = 100;
 // How far around a relabelled region the polycube surface is solved again (vertex rings).
 constexpr int RelabelRings = 4;
 // The turn of the nearby poses (ConstructPolycubeWithFallback), and how near a cube rotation of the world the
@@ -240,6 +245,16 @@ void UntangleFewFolds(const PassInput& in, const std::vector<int>& labels, Patch
   }
 }
 
+// A candidate surface that the stretch or a relabel trial keeps must end with fewer flips than `state`, after the
+// single-vertex untangling and (if few enough are left) the patch stage. Since the single-vertex untangling removes
+// at most about two thirds of a fit's flips (HopelessFlipFactor), a fit that flips more than this is rejected as it
+// is.
+int HopelessFlips(const PassInput& in, const PassState& state)
+{
+  const int patchable = static_cast<int>(MaxPatchFlippedFraction * in.Mesh.NumberOfTriangles());
+  return HopelessFlipFactor * std::max({ state.Surface.FlippedTriangles, patchable, MeasuredFlips });
+}
+
 // What the patch stage leaves sits on polycube edges that the fit shrank to almost nothing: those shorter than a
 // quarter of their label-space length get a stiff equation for half of it, and the fit and untangling run again.
 void StretchShortEdges(const PassInput& in, PatchLayoutCache& layouts, PassState& state)
@@ -263,7 +278,8 @@ void StretchShortEdges(const PassInput& in, PatchLayoutCache& layouts, PassState
     {
       break;
     }
-    PolycubeSurface candidate = DeformToPolycube(in.Mesh, in.Topology, state.Labels, in.LabelSpace, targets);
+    PolycubeSurface candidate =
+      DeformToPolycube(in.Mesh, in.Topology, state.Labels, in.LabelSpace, targets, nullptr, HopelessFlips(in, state));
     UntangleFewFolds(in, state.Labels, layouts, candidate);
     if (candidate.FlippedTriangles >= state.Surface.FlippedTriangles)
     {
@@ -329,10 +345,12 @@ void RelabelFoldRegions(const PassInput& in, PatchLayoutCache& layouts, PassStat
       // fold there what the patch stage unfolded before.
       const DeformationAnchor anchor =
         AnchorAwayFrom(in.Mesh, in.Topology, state.Labels, labels, state.Surface.Coordinates, RelabelRings);
-      PolycubeSurface candidate = DeformToPolycube(in.Mesh, in.Topology, labels, in.LabelSpace, {}, &anchor);
+      const int hopeless = HopelessFlips(in, state);
+      PolycubeSurface candidate =
+        DeformToPolycube(in.Mesh, in.Topology, labels, in.LabelSpace, {}, &anchor, hopeless);
       if (!candidate.Solved)
       {
-        candidate = DeformToPolycube(in.Mesh, in.Topology, labels, in.LabelSpace);
+        candidate = DeformToPolycube(in.Mesh, in.Topology, labels, in.LabelSpace, {}, nullptr, hopeless);
       }
       UntangleFewFolds(in, labels, layouts, candidate);
       if (candidate.FlippedTriangles < state.Surface.FlippedTriangles)

@@ -124,7 +124,7 @@ std::vector<PolycubeEdgeCurve> PolycubeEdgeCurves(const TriangleMesh& mesh, cons
 
 PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& topology,
   const std::vector<int>& labels, const std::vector<Eigen::Matrix3d>& labelSpace,
-  const std::vector<EdgeLengthTarget>& targets, const DeformationAnchor* anchor)
+  const std::vector<EdgeLengthTarget>& targets, const DeformationAnchor* anchor, int hopelessFlips)
 {
   const int np = mesh.NumberOfPoints();
   const int nt = mesh.NumberOfTriangles();
@@ -404,8 +404,16 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
     }
   }
 
-  UntanglePolycube(
-    mesh, topology, labels, flipThreshold, UntanglingSweeps, result.Coordinates, anchor ? &anchor->Free : nullptr);
+  int fitFlips = 0;
+  for (int t = 0; t < nt && fitFlips <= hopelessFlips; ++t)
+  {
+    fitFlips += flipped(result.Coordinates, t) ? 1 : 0;
+  }
+  if (fitFlips <= hopelessFlips)
+  {
+    UntanglePolycube(
+      mesh, topology, labels, flipThreshold, UntanglingSweeps, result.Coordinates, anchor ? &anchor->Free : nullptr);
+  }
   for (int t = 0; t < nt; ++t)
   {
     result.Flipped.push_back(flipped(result.Coordinates, t) ? 1 : 0);

@@ -22,6 +22,7 @@
 
 #include <Eigen/Dense>
 
+#include <limits>
 #include <vector>
 
 namespace polycubehex
@@ -68,10 +69,14 @@ struct DeformationAnchor
  *   untangling alike, so that the anchored part stays exactly as it was), except on a chart plane whose anchored
  *   vertices disagree on its coordinate (the labels merged two planes of the anchor): that plane is solved for, and
  *   its vertices move along its axis only.
+ * @param hopelessFlips when the fit (after the chart relaxation) flips more triangles than this, the single-vertex
+ *   untangling is skipped and the surface returned as fitted: for a caller that will reject such a surface
+ *   whatever the untangling does to it.
  */
 PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& topology,
   const std::vector<int>& labels, const std::vector<Eigen::Matrix3d>& labelSpace,
-  const std::vector<EdgeLengthTarget>& targets = {}, const DeformationAnchor* anchor = nullptr);
+  const std::vector<EdgeLengthTarget>& targets = {}, const DeformationAnchor* anchor = nullptr,
+  int hopelessFlips = std::numeric_limits<int>::max());
 
 } // namespace polycubehex
 
