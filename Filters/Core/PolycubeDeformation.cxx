@@ -371,22 +371,20 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
         relaxed = result.Coordinates;
       }
       const int axis = labels[vertexTriangles.RowBegin(interior[c][0])[0]] / 2;
+      const int u = (axis + 1) % 3, w = (axis + 2) % 3; // the in-plane axes: the chart's plane holds `axis`
       for (int sweep = 0; sweep < RelaxationSweeps; ++sweep)
       {
         for (int v : interior[c])
         {
-          Vec3 mean{ 0.0, 0.0, 0.0 };
-          for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
+          const int degree = neighbours.RowSize(v);
+          double meanU = 0.0, meanW = 0.0;
+          for (const int* n = neighbours.RowBegin(v); n != neighbours.RowEnd(v); ++n)
           {
-            for (int k = 0; k < 3; ++k)
-            {
-              mean[k] += relaxed[*w][k] / neighbours.RowSize(v);
-            }
+            meanU += relaxed[*n][u] / degree;
+            meanW += relaxed[*n][w] / degree;
           }
-          for (int k = 0; k < 3; ++k)
-          {
-            relaxed[v][k] = k == axis ? relaxed[v][k] : mean[k];
-          }
+          relaxed[v][u] = meanU;
+          relaxed[v][w] = meanW;
         }
       }
       const bool better = flips(relaxed) < before;
