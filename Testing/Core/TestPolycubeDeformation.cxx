@@ -1,7 +1,8 @@
 // PolycubeDeformation: a box whose points are jittered deforms back to a box, every chart on one plane, the
 // planes in order and no triangle flipped. An anchored re-solve holds the anchored vertices exactly, and when its
 // anchor splits one chart plane in two (as a relabelling that merges two charts leaves it), that plane is solved
-// for, and the fit puts it back where the edges ask.
+// for, and the fit puts it back where the edges ask. A fit that flips more than the caller's hopeless bound is
+// returned without the single-vertex untangling.
 #include "PolycubeDeformation.h"
 #include "TestHarness.h"
 #include "TestMeshes.h"
@@ -142,5 +143,40 @@ int main()
     }
   }
   CHECK(kept);
+
+  // A vertex of the polycube edge between the +Z and +X faces (and its neighbours' triangles on those faces only)
+  // dragged two and a half grid steps along the edge: the fit follows the dragged edges and folds the triangles
+  // around it, which the chart relaxation cannot reach (it moves chart interiors only) and the single-vertex
+  // untangling unfolds, unless the fit flips more than `hopelessFlips` (then the surface comes back as fitted);
+  // a bound the fit stays within changes nothing.
+  TriangleMesh dragged = mesh;
+  int onEdge = -1;
+  const CompressedRows& vertexTriangles = topology.GetVertexTriangles();
+  for (int v = 0; v < mesh.NumberOfPoints() && onEdge < 0; ++v)
+  {
+    bool top = false, side = false, others = false;
+    for (const int* t = vertexTriangles.RowBegin(v); t != vertexTriangles.RowEnd(v); ++t)
+    {
+      top = top || labels[*t] == 4;
+      side = side || labels[*t] == 0;
+      for (int w : mesh.Triangles[*t])
+      {
+        for (const int* u = vertexTriangles.RowBegin(w); u != vertexTriangles.RowEnd(w); ++u)
+        {
+          others = others || (labels[*u] != 4 && labels[*u] != 0);
+        }
+      }
+    }
+    onEdge = top && side && !others ? v : -1;
+  }
+  CHECK(onEdge >= 0);
+  dragged.Points[onEdge][1] += 2.5 * 1.0 / n;
+  const PolycubeSurface untangled = DeformToPolycube(dragged, topology, labels, {});
+  const PolycubeSurface fitted = DeformToPolycube(dragged, topology, labels, {}, {}, nullptr, 0);
+  CHECK(untangled.Solved && fitted.Solved);
+  CHECK(fitted.FlippedTriangles > 0);
+  CHECK_EQUAL(untangled.FlippedTriangles, 0);
+  const PolycubeSurface within = DeformToPolycube(dragged, topology, labels, {}, {}, nullptr, fitted.FlippedTriangles);
+  CHECK(within.Coordinates == untangled.Coordinates);
   return testharness::Finish("TestPolycubeDeformation");
 }
