@@ -402,10 +402,14 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
     }
   }
 
+  // The fit's flips, counted only when there is a bound, and only as far as it.
   int fitFlips = 0;
-  for (int t = 0; t < nt && fitFlips <= hopelessFlips; ++t)
+  if (hopelessFlips < std::numeric_limits<int>::max())
   {
-    fitFlips += flipped(result.Coordinates, t) ? 1 : 0;
+    for (int t = 0; t < nt && fitFlips <= hopelessFlips; ++t)
+    {
+      fitFlips += flipped(result.Coordinates, t) ? 1 : 0;
+    }
   }
   if (fitFlips <= hopelessFlips)
   {
