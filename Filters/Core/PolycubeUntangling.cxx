@@ -409,6 +409,12 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
   const std::vector<int> fixedAxes = FixedAxes(mesh, labels);
   const double tolerance = 1e-12 * std::max(BoundingBoxDiagonal(x), 1e-300);
   auto flipped = [&](int t) { return SignedPolycubeArea(mesh, labels, x, t) <= flipThreshold; };
+  // Per triangle, flipped(t) for the current x: a move of v changes only v's star, which is updated with it.
+  std::vector<char> isFlipped(nt);
+  for (int t = 0; t < nt; ++t)
+  {
+    isFlipped[t] = flipped(t) ? 1 : 0;
+  }
 
   // The flipped triangles, counted, and the vertices of their stars and their neighbours, to move next.
   std::vector<int> active;
@@ -417,7 +423,7 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
     int count = 0;
     for (int t = 0; t < nt; ++t)
     {
-      if (flipped(t))
+      if (isFlipped[t])
       {
         ++count;
         for (int v : mesh.Triangles[t])
@@ -431,6 +437,7 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
   };
   int remaining = scan();
   std::vector<Constraint> constraints;
+  std::vector<char> starFlipped;
   for (int sweep = 0; sweep < maxSweeps && remaining > 0; ++sweep)
   {
     std::sort(active.begin(), active.end());
@@ -454,7 +461,7 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
       int flippedBefore = 0;
       for (const int* t = vertexTriangles.RowBegin(v); t != vertexTriangles.RowEnd(v); ++t)
       {
-        flippedBefore += flipped(*t) ? 1 : 0;
+        flippedBefore += isFlipped[*t];
       }
       if (flippedBefore == 0)
       {
@@ -531,15 +538,22 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
       {
         x[v][free[j]] = centre[j];
       }
+      const int* star = vertexTriangles.RowBegin(v);
+      starFlipped.assign(vertexTriangles.RowSize(v), 0);
       int flippedAfter = 0;
-      for (const int* t = vertexTriangles.RowBegin(v); t != vertexTriangles.RowEnd(v); ++t)
+      for (size_t i = 0; i < starFlipped.size(); ++i)
       {
-        flippedAfter += flipped(*t) ? 1 : 0;
+        starFlipped[i] = flipped(star[i]) ? 1 : 0;
+        flippedAfter += starFlipped[i];
       }
       if (flippedAfter > flippedBefore)
       {
         x[v] = previous;
         continue;
+      }
+      for (size_t i = 0; i < starFlipped.size(); ++i)
+      {
+        isFlipped[star[i]] = starFlipped[i];
       }
       moved = true;
     }
