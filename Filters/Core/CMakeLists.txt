@@ -23,6 +23,7 @@ add_library(PolycubeHexCore STATIC
   HexUntangling.cxx
   KMedoids.cxx
   LabelSpace.cxx
+  LBFGS.cxx
   ParametricMapping.cxx
   Pillowing.cxx
   Polycube.cxx
@@ -46,9 +47,11 @@ find_package(Threads REQUIRED) # Parallel.h
 target_link_libraries(PolycubeHexCore PUBLIC Eigen3::Eigen PRIVATE Spectra::Spectra PolycubeHexSkeleton
   Threads::Threads)
 target_compile_options(PolycubeHexCore PRIVATE -Wall -Wextra)
-# The patch energy's kernel has AVX-512 and AVX2 clones (PolycubeUntangling.cxx). Without contraction into fused
-# multiply-adds, which those instruction sets would allow, every clone gives the baseline's bits; without errno
-# from sqrt (its arguments are never negative there), its loop vectorizes.
+# The patch energy's kernel and L-BFGS's vector operations have AVX-512 and AVX2 clones (PolycubeUntangling.cxx,
+# LBFGS.cxx). Without contraction into fused multiply-adds, which those instruction sets would allow, every clone
+# gives the baseline's bits; without errno from sqrt (its arguments are never negative there), the kernel's loop
+# vectorizes.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(PolycubeUntangling.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
+  set_source_files_properties(LBFGS.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 endif()

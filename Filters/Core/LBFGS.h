@@ -35,6 +35,22 @@ double TrialEnergy(const Problem& problem, const Eigen::VectorXd& z, double, lon
 {
   return problem.Energy(z, nullptr);
 }
+
+// The two-loop recursion's vector operations, each fused with the dot product that follows it, so that a step
+// reads its vectors about half as often. Every dot product is summed in the order of Eigen 3.4's SSE2 reduction
+// (LBFGS.cxx), so that they give the bits of the unfused Eigen expressions named beside them.
+double Dot(const double* a, const double* b, Eigen::Index n); ///< a.dot(b)
+/// q −= α y; then w.dot(q).
+double SubtractAndDot(double* q, const double* y, double alpha, const double* w, Eigen::Index n);
+/// q −= α y; q *= γ; then w.dot(q).
+double SubtractScaleAndDot(double* q, const double* y, double alpha, double gamma, const double* w, Eigen::Index n);
+/// q += s c; then w.dot(q).
+double AddAndDot(double* q, const double* s, double c, const double* w, Eigen::Index n);
+/// q += s c; direction = −q; then direction.dot(g).
+double AddNegateAndDot(double* q, const double* s, double c, double* direction, const double* g, Eigen::Index n);
+/// s = x1 − x0; y = g1 − g0; then s.dot(y).
+double DifferencesAndDot(const double* x1, const double* x0, const double* g1, const double* g0, double* s,
+  double* y, Eigen::Index n);
 } // namespace detail
 
 /// L-BFGS (two-loop recursion, memory 8) with a backtracking Armijo line search, at most `iterations` steps;
@@ -47,35 +63,49 @@ void MinimizeLBFGS(const Problem& problem, Eigen::VectorXd& z, int iterations, b
   constexpr int memory = 8;
   // The curvature pairs in a ring, oldest first from `oldest`: the vectors are allocated once per call.
   std::vector<Eigen::VectorXd> s(memory + 1), y(memory + 1);
-  double rho[memory + 1], alpha[memory + 1];
+  double rho[memory + 1], curvature[memory + 1], alpha[memory + 1];
   int oldest = 0, pairs = 0;
   auto slot = [&](int k) { return (oldest + k) % (memory + 1); };
   Eigen::VectorXd gradient, q, direction, next, nextGradient;
   double energy = problem.Energy(z, &gradient);
+  const Eigen::Index n = z.size();
+  direction.resize(n);
   for (int iteration = 0; iteration < iterations; ++iteration)
   {
-    q = gradient;
-    for (int k = pairs - 1; k >= 0; --k)
-    {
-      alpha[k] = rho[slot(k)] * s[slot(k)].dot(q);
-      q -= alpha[k] * y[slot(k)];
-    }
+    double slope = 0.0;
     if (pairs > 0)
     {
-      q *= s[slot(pairs - 1)].dot(y[slot(pairs - 1)]) / y[slot(pairs - 1)].squaredNorm();
+      q = gradient;
+      double dot = detail::Dot(s[slot(pairs - 1)].data(), q.data(), n);
+      for (int k = pairs - 1; k > 0; --k)
+      {
+        alpha[k] = rho[slot(k)] * dot;
+        dot = detail::SubtractAndDot(q.data(), y[slot(k)].data(), alpha[k], s[slot(k - 1)].data(), n);
+      }
+      alpha[0] = rho[slot(0)] * dot;
+      const Eigen::VectorXd& newest = y[slot(pairs - 1)];
+      const double gamma = curvature[slot(pairs - 1)] / detail::Dot(newest.data(), newest.data(), n);
+      dot = detail::SubtractScaleAndDot(q.data(), y[slot(0)].data(), alpha[0], gamma, y[slot(0)].data(), n);
+      for (int k = 0; k < pairs; ++k)
+      {
+        const double c = alpha[k] - rho[slot(k)] * dot;
+        if (k + 1 < pairs)
+        {
+          dot = detail::AddAndDot(q.data(), s[slot(k)].data(), c, y[slot(k + 1)].data(), n);
+        }
+        else
+        {
+          slope = detail::AddNegateAndDot(q.data(), s[slot(k)].data(), c, direction.data(), gradient.data(), n);
+        }
+      }
     }
-    for (int k = 0; k < pairs; ++k)
-    {
-      q += s[slot(k)] * (alpha[k] - rho[slot(k)] * y[slot(k)].dot(q));
-    }
-    direction = -q;
-    if (direction.dot(gradient) >= 0.0)
+    if (pairs == 0 || slope >= 0.0)
     {
       direction = -gradient;
       pairs = 0;
+      slope = detail::Dot(direction.data(), gradient.data(), n);
     }
     double step = unitSteepestStep && pairs == 0 ? 1.0 / std::max(gradient.norm(), 1e-300) : 1.0;
-    const double slope = direction.dot(gradient);
     double nextEnergy = energy;
     bool accepted = false;
     int trial = 0;
@@ -100,12 +130,13 @@ void MinimizeLBFGS(const Problem& problem, Eigen::VectorXd& z, int iterations, b
       nextEnergy = problem.Energy(next, &nextGradient);
     }
     const int free = slot(pairs);
-    s[free] = next - z;
-    y[free] = nextGradient - gradient;
-    const double curvature = s[free].dot(y[free]);
-    if (curvature > 1e-16)
+    s[free].resize(n);
+    y[free].resize(n);
+    curvature[free] = detail::DifferencesAndDot(
+      next.data(), z.data(), nextGradient.data(), gradient.data(), s[free].data(), y[free].data(), n);
+    if (curvature[free] > 1e-16)
     {
-      rho[free] = 1.0 / curvature;
+      rho[free] = 1.0 / curvature[free];
       if (pairs == memory)
       {
         oldest = (oldest + 1) % (memory + 1);
