@@ -83,12 +83,11 @@ double SubtractAndDot(double* __restrict q, const double* __restrict y, double a
 }
 
 POLYCUBEHEX_VECTOR_CLONES
-double SubtractScaleAndDot(double* __restrict q, const double* __restrict y, double alpha, double gamma,
-  const double* __restrict w, Eigen::Index n)
+double SubtractScaleAndDot(double* __restrict q, const double* __restrict y, double alpha, double gamma, Eigen::Index n)
 {
   return OrderedSum(n, [&](Eigen::Index i) {
     q[i] = (q[i] - alpha * y[i]) * gamma;
-    return w[i] * q[i];
+    return y[i] * q[i];
   });
 }
 

@@ -42,8 +42,8 @@ double TrialEnergy(const Problem& problem, const Eigen::VectorXd& z, double, lon
 double Dot(const double* a, const double* b, Eigen::Index n); ///< a.dot(b)
 /// q −= α y; then w.dot(q).
 double SubtractAndDot(double* q, const double* y, double alpha, const double* w, Eigen::Index n);
-/// q −= α y; q *= γ; then w.dot(q).
-double SubtractScaleAndDot(double* q, const double* y, double alpha, double gamma, const double* w, Eigen::Index n);
+/// q −= α y; q *= γ; then y.dot(q) (the last pair of the first loop, the scaling and the first dot of the second).
+double SubtractScaleAndDot(double* q, const double* y, double alpha, double gamma, Eigen::Index n);
 /// q += s c; then w.dot(q).
 double AddAndDot(double* q, const double* s, double c, const double* w, Eigen::Index n);
 /// q += s c; direction = −q; then direction.dot(g).
@@ -85,7 +85,7 @@ void MinimizeLBFGS(const Problem& problem, Eigen::VectorXd& z, int iterations, b
       alpha[0] = rho[slot(0)] * dot;
       const Eigen::VectorXd& newest = y[slot(pairs - 1)];
       const double gamma = curvature[slot(pairs - 1)] / detail::Dot(newest.data(), newest.data(), n);
-      dot = detail::SubtractScaleAndDot(q.data(), y[slot(0)].data(), alpha[0], gamma, y[slot(0)].data(), n);
+      dot = detail::SubtractScaleAndDot(q.data(), y[slot(0)].data(), alpha[0], gamma, n);
       for (int k = 0; k < pairs; ++k)
       {
         const double c = alpha[k] - rho[slot(k)] * dot;

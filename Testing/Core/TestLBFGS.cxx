@@ -96,11 +96,11 @@ int main()
     }
     {
       Eigen::VectorXd q = a, expected = a;
-      const double fused = detail::SubtractScaleAndDot(q.data(), b.data(), alpha, gamma, c.data(), n);
+      const double fused = detail::SubtractScaleAndDot(q.data(), b.data(), alpha, gamma, n);
       expected -= alpha * b;
       expected *= gamma;
       CHECK(SameBits(q, expected));
-      CHECK(SameBits(fused, detail::Dot(c.data(), expected.data(), n)));
+      CHECK(SameBits(fused, detail::Dot(b.data(), expected.data(), n)));
     }
     {
       Eigen::VectorXd q = a, expected = a;
