@@ -31,6 +31,33 @@ double NormalizedDeterminant(const Eigen::Vector3d& e1, const Eigen::Vector3d& e
   return lengths > 0.0 ? e1.dot(e2.cross(e3)) / lengths : -1.0;
 }
 
+// The 12 edge lengths, as length[a][b] for both orders of each edge.
+using EdgeLengths = double[8][8];
+
+inline void EdgeLength(const Eigen::Vector3d p[8], int edge, EdgeLengths& length)
+{
+  const int a = Edges[edge][0], b = Edges[edge][1];
+  length[a][b] = length[b][a] = (p[b] - p[a]).norm();
+}
+
+// The sample at corner c. The whole-hex and the moving-corner evaluations both go through these two functions,
+// so that they give the same bits.
+inline double CornerSample(const Eigen::Vector3d p[8], const EdgeLengths& length, int c)
+{
+  const int* e = HexCornerEdges[c];
+  const double lengths = length[c][e[0]] * length[c][e[1]] * length[c][e[2]];
+  return lengths > 0.0 ? (p[e[0]] - p[c]).dot((p[e[1]] - p[c]).cross(p[e[2]] - p[c])) / lengths : -1.0;
+}
+
+// Verdict also samples the centre, along the hex's principal axes: a hex can fold there with every corner
+// positive.
+inline double CentreSample(const Eigen::Vector3d p[8])
+{
+  return NormalizedDeterminant((p[1] - p[0]) + (p[2] - p[3]) + (p[5] - p[4]) + (p[6] - p[7]),
+    (p[3] - p[0]) + (p[2] - p[1]) + (p[7] - p[4]) + (p[6] - p[5]),
+    (p[4] - p[0]) + (p[5] - p[1]) + (p[6] - p[2]) + (p[7] - p[3]));
+}
+
 void CornerJacobians(const std::array<Vec3, 8>& corners, double values[HexJacobianSamples])
 {
   Eigen::Vector3d p[8];
@@ -39,22 +66,16 @@ void CornerJacobians(const std::array<Vec3, 8>& corners, double values[HexJacobi
     p[c] = V(corners[c]);
   }
   // Each corner's three edges are hex edges: their 12 lengths once, not 24 times.
-  double length[8][8];
-  for (const auto& edge : Edges)
+  EdgeLengths length;
+  for (int edge = 0; edge < 12; ++edge)
   {
-    length[edge[0]][edge[1]] = length[edge[1]][edge[0]] = (p[edge[1]] - p[edge[0]]).norm();
+    EdgeLength(p, edge, length);
   }
   for (int c = 0; c < 8; ++c)
   {
-    const int* e = HexCornerEdges[c];
-    const double lengths = length[c][e[0]] * length[c][e[1]] * length[c][e[2]];
-    values[c] = lengths > 0.0 ? (p[e[0]] - p[c]).dot((p[e[1]] - p[c]).cross(p[e[2]] - p[c])) / lengths : -1.0;
+    values[c] = CornerSample(p, length, c);
   }
-  // Verdict also samples the centre, along the hex's principal axes: a hex can fold there with every corner
-  // positive.
-  values[8] = NormalizedDeterminant((p[1] - p[0]) + (p[2] - p[3]) + (p[5] - p[4]) + (p[6] - p[7]),
-    (p[3] - p[0]) + (p[2] - p[1]) + (p[7] - p[4]) + (p[6] - p[5]),
-    (p[4] - p[0]) + (p[5] - p[1]) + (p[6] - p[2]) + (p[7] - p[3]));
+  values[8] = CentreSample(p);
 }
 
 std::array<Vec3, 8> Corners(const HexMesh& mesh, int hex)
@@ -83,6 +104,49 @@ void HexCornerJacobians(const HexMesh& mesh, int hex, double values[HexJacobianS
 double HexScaledJacobian(const HexMesh& mesh, int hex)
 {
   return HexScaledJacobian(Corners(mesh, hex));
+}
+
+MovingCornerJacobians::MovingCornerJacobians(const HexMesh& mesh, int hex, int moving)
+  : Hex(hex)
+  , Moving(moving)
+{
+  Eigen::Vector3d p[8];
+  for (int c = 0; c < 8; ++c)
+  {
+    p[c] = V(mesh.Points[mesh.Hexes[hex][c]]);
+  }
+  for (int edge = 0; edge < 12; ++edge)
+  {
+    EdgeLength(p, edge, this->Length);
+  }
+  for (int c = 0; c < 8; ++c)
+  {
+    this->Fixed[c] = CornerSample(p, this->Length, c);
+  }
+}
+
+void MovingCornerJacobians::Evaluate(const HexMesh& mesh, double values[HexJacobianSamples])
+{
+  Eigen::Vector3d p[8];
+  for (int c = 0; c < 8; ++c)
+  {
+    p[c] = V(mesh.Points[mesh.Hexes[this->Hex][c]]);
+  }
+  const int m = this->Moving;
+  const int* around = HexCornerEdges[m];
+  for (int edge = 0; edge < 12; ++edge)
+  {
+    if (Edges[edge][0] == m || Edges[edge][1] == m)
+    {
+      EdgeLength(p, edge, this->Length);
+    }
+  }
+  for (int c = 0; c < 8; ++c)
+  {
+    const bool touched = c == m || c == around[0] || c == around[1] || c == around[2];
+    values[c] = touched ? CornerSample(p, this->Length, c) : this->Fixed[c];
+  }
+  values[8] = CentreSample(p);
 }
 
 int CountInvertedHexes(const HexMesh& mesh, double* minimum)

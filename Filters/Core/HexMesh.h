@@ -43,6 +43,27 @@ double HexScaledJacobian(const HexMesh& mesh, int hex);
 /// The scaled Jacobian at each sample: the 8 corners, then the centre (HexScaledJacobian is their minimum).
 void HexCornerJacobians(const HexMesh& mesh, int hex, double values[HexJacobianSamples]);
 
+/**
+ * The samples of HexCornerJacobians for one hex while only one of its corners moves (a vertex's climb in the
+ * smoothing evaluates the hexes around it many times): the nine edge lengths and the four corner samples that
+ * the moving corner does not enter are computed once, at construction; Evaluate recomputes the rest.
+ * Postcondition: Evaluate gives the bits of HexCornerJacobians, as long as no other corner of the hex has moved
+ * since construction.
+ */
+class MovingCornerJacobians
+{
+public:
+  /// @param moving the moving corner's index in the hex (0..7).
+  MovingCornerJacobians(const HexMesh& mesh, int hex, int moving);
+  void Evaluate(const HexMesh& mesh, double values[HexJacobianSamples]);
+
+private:
+  int Hex;
+  int Moving;
+  double Length[8][8]; ///< the 12 edge lengths, both orders
+  double Fixed[8];     ///< the corner samples at construction (those not touching Moving stay valid)
+};
+
 /// The number of hexes with a scaled Jacobian ≤ 0; `minimum`, when given, gets the smallest scaled Jacobian.
 int CountInvertedHexes(const HexMesh& mesh, double* minimum = nullptr);
 

@@ -52,6 +52,73 @@ constexpr int MeanRelaxStages = 1;
 constexpr int MaxMeanClimbSweeps = 20;
 constexpr double MeanClimbQuality = 0.999;
 constexpr double MinMeanClimbGain = 1e-3;
+
+// The Jacobian samples of the hexes around one vertex while only that vertex moves (its climb evaluates them
+// many times): per hex, HexJacobianSamples values, the hexes in the order of `hexes`' row.
+class StarJacobians
+{
+public:
+  StarJacobians(const HexMesh& mesh, const CompressedRows& hexes, int v)
+  {
+    for (const int* h = hexes.RowBegin(v); h != hexes.RowEnd(v); ++h)
+    {
+      const Hex& hex = mesh.Hexes[*h];
+      this->Hexes.emplace_back(mesh, *h, static_cast<int>(std::find(hex.begin(), hex.end(), v) - hex.begin()));
+    }
+    this->Values.resize(HexJacobianSamples * this->Hexes.size());
+  }
+
+  const std::vector<double>& Evaluate(const HexMesh& mesh)
+  {
+    for (size_t k = 0; k < this->Hexes.size(); ++k)
+    {
+      this->Hexes[k].Evaluate(mesh, this->Values.data() + HexJacobianSamples * k);
+    }
+    return this->Values;
+  }
+
+private:
+  std::vector<MovingCornerJacobians> Hexes;
+  std::vector<double> Values;
+};
+
+// From a star's samples: the worst hex's scaled Jacobian (as the minimum of HexScaledJacobian over the hexes).
+double WorstOf(const std::vector<double>& samples)
+{
+  double worst = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < samples.size(); k += HexJacobianSamples)
+  {
+    worst = std::min(worst, *std::min_element(samples.data() + k, samples.data() + k + HexJacobianSamples));
+  }
+  return worst;
+}
+
+// The sum of the hexes' scaled Jacobians.
+double SumOf(const std::vector<double>& samples)
+{
+  double sum = 0.0;
+  for (size_t k = 0; k < samples.size(); k += HexJacobianSamples)
+  {
+    sum += *std::min_element(samples.data() + k, samples.data() + k + HexJacobianSamples);
+  }
+  return sum;
+}
+
+// A soft minimum over every sample: smooth where a hex's own minimum switches samples.
+double SoftMinimumOf(const std::vector<double>& samples)
+{
+  double worst = std::numeric_limits<double>::infinity();
+  for (double c : samples)
+  {
+    worst = std::min(worst, c);
+  }
+  double sum = 0.0;
+  for (double c : samples)
+  {
+    sum += std::exp(-SoftMinimumSharpness * (c - worst));
+  }
+  return worst - std::log(sum) / SoftMinimumSharpness;
+}
 } // namespace
 
 int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, const MeshTopology& topology,
@@ -105,29 +172,6 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
       }
     }
   }
-  // A soft minimum over every Jacobian sample of every hex around v: smooth where a hex's own minimum switches
-  // samples.
-  std::vector<double> softValues;
-  auto softAround = [&](int v) {
-    softValues.clear();
-    double worst = std::numeric_limits<double>::infinity();
-    for (const int* h = hexes.RowBegin(v); h != hexes.RowEnd(v); ++h)
-    {
-      double samples[HexJacobianSamples];
-      HexCornerJacobians(mesh, *h, samples);
-      for (double c : samples)
-      {
-        softValues.push_back(c);
-        worst = std::min(worst, c);
-      }
-    }
-    double sum = 0.0;
-    for (double c : softValues)
-    {
-      sum += std::exp(-SoftMinimumSharpness * (c - worst));
-    }
-    return worst - std::log(sum) / SoftMinimumSharpness;
-  };
   // Vertices of inverted hexes: validity comes before keeping a crease sharp.
   std::vector<char> unlocked(np, 0);
   auto movable = [&](int v) {
@@ -292,6 +336,9 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
   };
   // Climbs the soft minimum at the vertices of the hexes below the quality threshold.
   auto optimize = [&](bool report) {
+    // A climb of v reads only the vertices of the hexes around v: one that failed fails again, the same way,
+    // until one of them moves, so it is not tried again before (the same mesh, sooner).
+    std::vector<char> failed(np, 0);
     for (int iteration = 0; iteration < parameters.OptimizationIterations; ++iteration)
     {
       std::vector<int> active;
@@ -308,19 +355,34 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
       int moved = 0;
       for (int v : active)
       {
-        if (!movable(v))
+        if (failed[v] || !movable(v))
         {
           continue;
         }
         // Climb a soft minimum of the hexes around v (the plain minimum has no useful gradient where two hexes
         // tie); a step is kept when it raises the soft minimum without lowering the true one.
-        const double before = worstAround(v), softBefore = softAround(v), shortestBefore = shortestAround(v);
-        if (climb(v, [&]() { return softAround(v); }, [&]() {
-              return worstAround(v) >= before && softAround(v) > softBefore && shortestAround(v) >= shortestBefore;
+        StarJacobians star(mesh, hexes, v);
+        const std::vector<double>& samples = star.Evaluate(mesh);
+        const double before = WorstOf(samples), softBefore = SoftMinimumOf(samples), shortestBefore = shortestAround(v);
+        if (climb(v, [&]() { return SoftMinimumOf(star.Evaluate(mesh)); }, [&]() {
+              const std::vector<double>& after = star.Evaluate(mesh);
+              return WorstOf(after) >= before && SoftMinimumOf(after) > softBefore &&
+                shortestAround(v) >= shortestBefore;
             }))
         {
           ++kept;
           ++moved;
+          for (const int* h = hexes.RowBegin(v); h != hexes.RowEnd(v); ++h)
+          {
+            for (int w : mesh.Hexes[*h])
+            {
+              failed[w] = 0;
+            }
+          }
+        }
+        else
+        {
+          failed[v] = 1;
         }
       }
       if (report)
@@ -446,14 +508,6 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
       }
     }
   };
-  auto sumAround = [&](int v) {
-    double sum = 0.0;
-    for (const int* h = hexes.RowBegin(v); h != hexes.RowEnd(v); ++h)
-    {
-      sum += HexScaledJacobian(mesh, *h);
-    }
-    return sum;
-  };
   auto climbMean = [&]() {
     double floor = 0.0;
     if (CountInvertedHexes(mesh, &floor) > 0)
@@ -481,9 +535,11 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
         {
           continue;
         }
-        const double sumBefore = sumAround(v), shortestBefore = shortestAround(v);
-        if (climb(v, [&]() { return sumAround(v); }, [&]() {
-              return worstAround(v) >= floor && sumAround(v) > sumBefore && shortestAround(v) >= shortestBefore;
+        StarJacobians star(mesh, hexes, v);
+        const double sumBefore = SumOf(star.Evaluate(mesh)), shortestBefore = shortestAround(v);
+        if (climb(v, [&]() { return SumOf(star.Evaluate(mesh)); }, [&]() {
+              const std::vector<double>& after = star.Evaluate(mesh);
+              return WorstOf(after) >= floor && SumOf(after) > sumBefore && shortestAround(v) >= shortestBefore;
             }))
         {
           ++kept;

@@ -1,11 +1,16 @@
 // HexMesh: the corner scaled Jacobian and the volume in closed form (cube 1; parallelepiped with angle θ:
-// sin θ and sin θ; mirrored: -1), and the boundary quads of two hexes (10, outward, none between them).
+// sin θ and sin θ; mirrored: -1), the boundary quads of two hexes (10, outward, none between them), and the
+// moving-corner samples: the bits of HexCornerJacobians for every corner of randomly distorted hexes, each moved
+// many times, some moves inverting the hex.
 #include "HexMesh.h"
 #include "TestHarness.h"
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <random>
 
 using namespace polycubehex;
 
@@ -78,5 +83,43 @@ int main()
   }
   CHECK_EQUAL(VertexHexes(two).RowSize(id(1, 0, 0)), 2);
   CHECK_EQUAL(HexVertexNeighbors(two).RowSize(id(1, 0, 0)), 4);
+
+  // MovingCornerJacobians against HexCornerJacobians, compared bit for bit (memcmp: -0.0 and 0.0 differ too).
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3), far(-1.5, 1.5);
+  int compared = 0, mismatches = 0, negative = 0;
+  for (int trial = 0; trial < 50; ++trial)
+  {
+    HexMesh hex = Parallelepiped(pi / 2);
+    for (Vec3& p : hex.Points)
+    {
+      for (double& x : p)
+      {
+        x += jitter(random);
+      }
+    }
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      MovingCornerJacobians moving(hex, 0, corner);
+      const Vec3 start = hex.Points[corner];
+      for (int move = 0; move < 20; ++move)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          hex.Points[corner][c] = start[c] + (move % 4 == 3 ? far(random) : jitter(random));
+        }
+        double expected[HexJacobianSamples], actual[HexJacobianSamples];
+        HexCornerJacobians(hex, 0, expected);
+        moving.Evaluate(hex, actual);
+        mismatches += std::memcmp(expected, actual, sizeof(expected)) != 0 ? 1 : 0;
+        negative += *std::min_element(expected, expected + HexJacobianSamples) <= 0.0 ? 1 : 0;
+        ++compared;
+      }
+      hex.Points[corner] = start;
+    }
+  }
+  CHECK_EQUAL(compared, 50 * 8 * 20);
+  CHECK_EQUAL(mismatches, 0);
+  CHECK(negative > 0); // inverted samples were among those compared
   return testharness::Finish("TestHexMesh");
 }
