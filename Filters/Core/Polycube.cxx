@@ -32,6 +32,12 @@ constexpr int MaxRelabelTrials = 16;
 // may keep, and more than four times that range's 100, is beyond its reach (HopelessFlips).
 constexpr int HopelessFlipFactor = 4;
 constexpr int MeasuredFlips = 100;
+// A pass's first fit that flips this many times what the patch stage takes cannot end valid: the single-vertex
+// untangling removes at most 68% of a fit's flips (above), and the ten relabel rounds at most 74% of what it leaves
+// (measured on the six shared models' passes, session 13: fertility's world pass 565 → 146); together a twelfth
+// is left, still beyond the patch stage. Such a pass stops after its fit (the bust's skeleton pass: 31% of its
+// triangles flipped, which held a core for 0.8 s beside the world pass).
+constexpr int HopelessFirstFitFactor = 12;
 // How far around a relabelled region the polycube surface is solved again (vertex rings).
 constexpr int RelabelRings = 4;
 // The turn of the nearby poses (ConstructPolycubeWithFallback), and how near a cube rotation of the world the
@@ -414,11 +420,23 @@ PolycubeResult ConstructPolycubeOn(const TriangleMesh& mesh, const SurfaceConnec
   }
   result.RepairSeconds = since(start);
   start = std::chrono::steady_clock::now();
-  state.Surface = DeformToPolycube(mesh, topology, state.Labels, labelSpace);
-  RelabelFlippedTriangles(in, state);
+  const int patchable = static_cast<int>(MaxPatchFlippedFraction * nt);
+  const int hopelessFit = HopelessFirstFitFactor * std::max(patchable, MeasuredFlips);
+  state.Surface = DeformToPolycube(mesh, topology, state.Labels, labelSpace, {}, nullptr, hopelessFit);
+  const bool hopeless = state.Surface.FlippedTriangles > hopelessFit;
+  if (hopeless)
+  {
+    result.InvalidReasons.push_back("the first polycube fit flipped " +
+      std::to_string(state.Surface.FlippedTriangles) + " of " + std::to_string(nt) +
+      " triangles, more than relabelling and untangling can repair: the labeling is wrong at large");
+  }
+  else
+  {
+    RelabelFlippedTriangles(in, state);
+  }
   // The patch untangling unfolds what single vertex moves cannot, at a higher cost: it runs on a valid labeling
   // with few triangles left folded.
-  if (state.Surface.FlippedTriangles > 0 && state.Surface.FlippedTriangles <= MaxPatchFlippedFraction * nt &&
+  if (!hopeless && state.Surface.FlippedTriangles > 0 && state.Surface.FlippedTriangles <= patchable &&
     state.Check.Valid())
   {
     PatchLayoutCache layouts;
@@ -436,7 +454,7 @@ PolycubeResult ConstructPolycubeOn(const TriangleMesh& mesh, const SurfaceConnec
   result.NumberOfCorners = state.Check.NumberOfCorners;
   result.Coordinates = state.Surface.Coordinates;
   result.FlippedTriangles = state.Surface.FlippedTriangles;
-  result.InvalidReasons = state.Check.Reasons;
+  result.InvalidReasons.insert(result.InvalidReasons.begin(), state.Check.Reasons.begin(), state.Check.Reasons.end());
   if (!state.Surface.Solved)
   {
     result.InvalidReasons.push_back("the polycube deformation could not be solved");

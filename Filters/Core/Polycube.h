@@ -12,7 +12,9 @@
  * the fit shrank below a quarter of their label-space length, and trials relabelling the last (at most 120) folds
  * as a whole with each label around them — the surface re-solved only within 4 vertex rings of the triangles
  * whose label changed, the rest held where it was unfolded, and patches left unchanged keeping their earlier
- * layouts —, each kept only when it folds less. The polycube is
+ * layouts —, each kept only when it folds less. A pass whose first fit flips more than twelve times what the patch
+ * stage takes (24% of the triangles, on a mesh of 5000 or more) stops there, invalid: measured, the single-vertex
+ * untangling and the relabel rounds together leave at least a twelfth of a fit's flips. The polycube is
  * valid when the conditions hold and no deformed triangle is flipped; otherwise InvalidReasons says what failed.
  * With pre-segments, each segment is labelled by its own CVT (boundary term inside the segment only) and the
  * labels are joined before the repair.
