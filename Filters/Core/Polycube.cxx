@@ -46,6 +46,12 @@ constexpr double PoseJitterDegrees = 2.0;
 constexpr double SamePoseDegrees = 0.5;
 constexpr double RadiansPerDegree = 3.14159265358979323846 / 180.0;
 
+// The most folded triangles that the patch stage takes on.
+int PatchableFlips(int triangles)
+{
+  return static_cast<int>(MaxPatchFlippedFraction * triangles);
+}
+
 // Holds the polycube surface `x` except within `rings` vertex rings of the triangles whose label changed.
 DeformationAnchor AnchorAwayFrom(const TriangleMesh& mesh, const MeshTopology& topology,
   const std::vector<int>& before, const std::vector<int>& after, const std::vector<Vec3>& x, int rings)
@@ -243,7 +249,7 @@ void RelabelFlippedTriangles(const PassInput& in, PassState& state)
 // layouts, through the cache.
 void UntangleFewFolds(const PassInput& in, const std::vector<int>& labels, PatchLayoutCache& layouts, PolycubeSurface& surface)
 {
-  if (surface.FlippedTriangles > 0 && surface.FlippedTriangles <= MaxPatchFlippedFraction * in.Mesh.NumberOfTriangles())
+  if (surface.FlippedTriangles > 0 && surface.FlippedTriangles <= PatchableFlips(in.Mesh.NumberOfTriangles()))
   {
     const double diagonal = BoundingBoxDiagonal(surface.Coordinates);
     surface.FlippedTriangles =
@@ -257,8 +263,8 @@ void UntangleFewFolds(const PassInput& in, const std::vector<int>& labels, Patch
 // is.
 int HopelessFlips(const PassInput& in, const PassState& state)
 {
-  const int patchable = static_cast<int>(MaxPatchFlippedFraction * in.Mesh.NumberOfTriangles());
-  return HopelessFlipFactor * std::max({ state.Surface.FlippedTriangles, patchable, MeasuredFlips });
+  return HopelessFlipFactor *
+    std::max({ state.Surface.FlippedTriangles, PatchableFlips(in.Mesh.NumberOfTriangles()), MeasuredFlips });
 }
 
 // What the patch stage leaves sits on polycube edges that the fit shrank to almost nothing: those shorter than a
@@ -420,7 +426,7 @@ PolycubeResult ConstructPolycubeOn(const TriangleMesh& mesh, const SurfaceConnec
   }
   result.RepairSeconds = since(start);
   start = std::chrono::steady_clock::now();
-  const int patchable = static_cast<int>(MaxPatchFlippedFraction * nt);
+  const int patchable = PatchableFlips(nt);
   const int hopelessFit = HopelessFirstFitFactor * std::max(patchable, MeasuredFlips);
   state.Surface = DeformToPolycube(mesh, topology, state.Labels, labelSpace, {}, nullptr, hopelessFit);
   const bool hopeless = state.Surface.FlippedTriangles > hopelessFit;
