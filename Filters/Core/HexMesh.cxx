@@ -106,7 +106,7 @@ double HexScaledJacobian(const HexMesh& mesh, int hex)
   return HexScaledJacobian(Corners(mesh, hex));
 }
 
-MovingCornerJacobians::MovingCornerJacobians(const HexMesh& mesh, int hex, int moving)
+MovingCornerJacobians::MovingCornerJacobians(const HexMesh& mesh, int hex, int moving, double* values)
   : Hex(hex)
   , Moving(moving)
 {
@@ -122,6 +122,11 @@ MovingCornerJacobians::MovingCornerJacobians(const HexMesh& mesh, int hex, int m
   for (int c = 0; c < 8; ++c)
   {
     this->Fixed[c] = CornerSample(p, this->Length, c);
+  }
+  if (values)
+  {
+    std::copy(this->Fixed, this->Fixed + 8, values);
+    values[8] = CentreSample(p);
   }
 }
 

@@ -54,7 +54,8 @@ class MovingCornerJacobians
 {
 public:
   /// @param moving the moving corner's index in the hex (0..7).
-  MovingCornerJacobians(const HexMesh& mesh, int hex, int moving);
+  /// @param values when given, receives the samples at the current positions (those of HexCornerJacobians).
+  MovingCornerJacobians(const HexMesh& mesh, int hex, int moving, double* values = nullptr);
   void Evaluate(const HexMesh& mesh, double values[HexJacobianSamples]);
 
 private:

@@ -59,14 +59,19 @@ class StarJacobians
 {
 public:
   StarJacobians(const HexMesh& mesh, const CompressedRows& hexes, int v)
+    : Values(HexJacobianSamples * static_cast<size_t>(hexes.RowSize(v)))
   {
-    for (const int* h = hexes.RowBegin(v); h != hexes.RowEnd(v); ++h)
+    double* values = this->Values.data();
+    for (const int* h = hexes.RowBegin(v); h != hexes.RowEnd(v); ++h, values += HexJacobianSamples)
     {
       const Hex& hex = mesh.Hexes[*h];
-      this->Hexes.emplace_back(mesh, *h, static_cast<int>(std::find(hex.begin(), hex.end(), v) - hex.begin()));
+      this->Hexes.emplace_back(
+        mesh, *h, static_cast<int>(std::find(hex.begin(), hex.end(), v) - hex.begin()), values);
     }
-    this->Values.resize(HexJacobianSamples * this->Hexes.size());
   }
+
+  /// The samples of the last evaluation, or of the construction.
+  const std::vector<double>& Samples() const { return this->Values; }
 
   const std::vector<double>& Evaluate(const HexMesh& mesh)
   {
@@ -362,7 +367,7 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
         // Climb a soft minimum of the hexes around v (the plain minimum has no useful gradient where two hexes
         // tie); a step is kept when it raises the soft minimum without lowering the true one.
         StarJacobians star(mesh, hexes, v);
-        const std::vector<double>& samples = star.Evaluate(mesh);
+        const std::vector<double>& samples = star.Samples();
         const double before = WorstOf(samples), softBefore = SoftMinimumOf(samples), shortestBefore = shortestAround(v);
         if (climb(v, [&]() { return SoftMinimumOf(star.Evaluate(mesh)); }, [&]() {
               const std::vector<double>& after = star.Evaluate(mesh);
@@ -536,7 +541,7 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
           continue;
         }
         StarJacobians star(mesh, hexes, v);
-        const double sumBefore = SumOf(star.Evaluate(mesh)), shortestBefore = shortestAround(v);
+        const double sumBefore = SumOf(star.Samples()), shortestBefore = shortestAround(v);
         if (climb(v, [&]() { return SumOf(star.Evaluate(mesh)); }, [&]() {
               const std::vector<double>& after = star.Evaluate(mesh);
               return WorstOf(after) >= floor && SumOf(after) > sumBefore && shortestAround(v) >= shortestBefore;

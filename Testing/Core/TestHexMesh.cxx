@@ -1,7 +1,7 @@
 // HexMesh: the corner scaled Jacobian and the volume in closed form (cube 1; parallelepiped with angle θ:
 // sin θ and sin θ; mirrored: -1), the boundary quads of two hexes (10, outward, none between them), and the
-// moving-corner samples: the bits of HexCornerJacobians for every corner of randomly distorted hexes, each moved
-// many times, some moves inverting the hex.
+// moving-corner samples: the bits of HexCornerJacobians at construction and after each move, for every corner of
+// randomly distorted hexes, each moved many times, some moves inverting the hex.
 #include "HexMesh.h"
 #include "TestHarness.h"
 
@@ -100,7 +100,11 @@ int main()
     }
     for (int corner = 0; corner < 8; ++corner)
     {
-      MovingCornerJacobians moving(hex, 0, corner);
+      double atStart[HexJacobianSamples], expectedAtStart[HexJacobianSamples];
+      MovingCornerJacobians moving(hex, 0, corner, atStart);
+      HexCornerJacobians(hex, 0, expectedAtStart);
+      mismatches += std::memcmp(expectedAtStart, atStart, sizeof(atStart)) != 0 ? 1 : 0;
+      ++compared;
       const Vec3 start = hex.Points[corner];
       for (int move = 0; move < 20; ++move)
       {
@@ -118,7 +122,7 @@ int main()
       hex.Points[corner] = start;
     }
   }
-  CHECK_EQUAL(compared, 50 * 8 * 20);
+  CHECK_EQUAL(compared, 50 * 8 * 21);
   CHECK_EQUAL(mismatches, 0);
   CHECK(negative > 0); // inverted samples were among those compared
   return testharness::Finish("TestHexMesh");
