@@ -19,58 +19,51 @@ constexpr int EpsilonStages = 50;
 constexpr int StallStages = 20;
 constexpr int IterationsPerStage = 100;
 
-// Each Jacobian sample of a hex is three edge vectors, each a combination of the 8 vertices: at a corner the
-// three edges leaving it (right-handed), at the centre the principal axes over 4 (Verdict's). Stored without
-// zeros, in vertex order (a corner's edge uses 2 of the 8 vertices): the energy's inner loop.
-struct SampleTable
+// Each Jacobian sample of a hex is three edge vectors: at a corner the three edges leaving it (right-handed,
+// HexCornerEdges), at the centre the principal axes over 4 (Verdict's), the weighted sums of the 8 vertices below.
+// Written out rather than read from a table of terms, because this is the energy's inner loop.
+constexpr double CentreAxes[3][8] = { { -0.25, 0.25, 0.25, -0.25, -0.25, 0.25, 0.25, -0.25 },
+  { -0.25, -0.25, 0.25, 0.25, -0.25, -0.25, 0.25, 0.25 }, { -0.25, -0.25, -0.25, -0.25, 0.25, 0.25, 0.25, 0.25 } };
+
+Eigen::Matrix3d SampleEdges(const Eigen::Vector3d p[8], int sample)
 {
-  struct Term
+  Eigen::Matrix3d j;
+  for (int k = 0; k < 3; ++k)
   {
-    int Vertex;
-    double Coefficient;
-  };
-  Term Terms[HexJacobianSamples][3][8];
-  int Count[HexJacobianSamples][3] = {};
-  SampleTable()
-  {
-    double coefficients[HexJacobianSamples][3][8] = {};
-    for (int c = 0; c < 8; ++c)
+    if (sample < 8)
     {
-      for (int k = 0; k < 3; ++k)
-      {
-        coefficients[c][k][HexCornerEdges[c][k]] += 1.0;
-        coefficients[c][k][c] -= 1.0;
-      }
+      j.col(k) = p[HexCornerEdges[sample][k]] - p[sample];
     }
-    constexpr double axes[3][8] = { { -1, 1, 1, -1, -1, 1, 1, -1 }, { -1, -1, 1, 1, -1, -1, 1, 1 },
-      { -1, -1, -1, -1, 1, 1, 1, 1 } };
-    for (int k = 0; k < 3; ++k)
+    else
     {
+      j.col(k).setZero();
       for (int v = 0; v < 8; ++v)
       {
-        coefficients[8][k][v] = axes[k][v] / 4.0;
-      }
-    }
-    for (int s = 0; s < HexJacobianSamples; ++s)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        for (int v = 0; v < 8; ++v)
-        {
-          if (coefficients[s][k][v] != 0.0)
-          {
-            this->Terms[s][k][this->Count[s][k]++] = { v, coefficients[s][k][v] };
-          }
-        }
+        j.col(k) += CentreAxes[k][v] * p[v];
       }
     }
   }
-};
+  return j;
+}
 
-const SampleTable& Samples()
+// The gradient of a sample with respect to the vertices, from its derivative `dj` by the edge vectors.
+void ScatterSampleGradient(const Eigen::Matrix3d& dj, int sample, Eigen::Vector3d corner[8])
 {
-  static const SampleTable table;
-  return table;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (sample < 8)
+    {
+      corner[sample] -= dj.col(k);
+      corner[HexCornerEdges[sample][k]] += dj.col(k);
+    }
+    else
+    {
+      for (int v = 0; v < 8; ++v)
+      {
+        corner[v] += CentreAxes[k][v] * dj.col(k);
+      }
+    }
+  }
 }
 
 struct HexProblem
@@ -155,7 +148,6 @@ struct HexProblem
 
   double Energy(const Eigen::VectorXd& z, Eigen::VectorXd* gradient, double* minimumDeterminant = nullptr) const
   {
-    const SampleTable& table = Samples();
     const int nh = static_cast<int>(this->Hexes.size());
     const int nf = static_cast<int>(this->Free.size());
     // Each free point once (a projection costs more than a look-up).
@@ -183,14 +175,7 @@ struct HexProblem
       double energy = 0.0, worst = std::numeric_limits<double>::infinity();
       for (int s = 0; s < HexJacobianSamples; ++s)
       {
-        Eigen::Matrix3d j = Eigen::Matrix3d::Zero();
-        for (int k = 0; k < 3; ++k)
-        {
-          for (int t = 0; t < table.Count[s][k]; ++t)
-          {
-            j.col(k) += table.Terms[s][k][t].Coefficient * p[table.Terms[s][k][t].Vertex];
-          }
-        }
+        Eigen::Matrix3d j = SampleEdges(p, s);
         j *= this->InverseScale[i];
         const double d = j.determinant();
         worst = std::min(worst, d);
@@ -213,13 +198,7 @@ struct HexProblem
         const Eigen::Matrix3d dj = (2.0 * j / chiTwoThirds -
           (2.0 / 3.0) * shape / chi * chiPrime * cofactor + (2.0 * d / chi - volume / chi * chiPrime) * cofactor) *
           this->InverseScale[i];
-        for (int k = 0; k < 3; ++k)
-        {
-          for (int t = 0; t < table.Count[s][k]; ++t)
-          {
-            corner[table.Terms[s][k][t].Vertex] += table.Terms[s][k][t].Coefficient * dj.col(k);
-          }
-        }
+        ScatterSampleGradient(dj, s, corner);
       }
       energies[i] = energy;
       worsts[i] = worst;
