@@ -10,7 +10,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
 #include <exception>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -64,6 +66,84 @@ void ParallelFor(int n, const Task& task)
     {
       errors[worker] = std::current_exception();
       next = n;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int worker = 1; worker < threads; ++worker)
+  {
+    pool.emplace_back(work, worker);
+  }
+  work(0);
+  for (std::thread& thread : pool)
+  {
+    thread.join();
+  }
+  for (const std::exception_ptr& error : errors)
+  {
+    if (error)
+    {
+      std::rethrow_exception(error);
+    }
+  }
+}
+
+/// Calls task(step, i) for every chain i in [0, n) and step in [0, steps), each step of a chain after the one
+/// before it, on up to std::thread::hardware_concurrency() threads (shared, see CoreShare); rethrows the first
+/// exception a task threw once all have finished. The steps of different chains interleave: three chains of two
+/// steps keep two cores busy, where three whole chains would leave one core alone with the third.
+template <typename Task>
+void ParallelChains(int n, int steps, const Task& task)
+{
+  const int total = n * steps;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = std::min(total, std::max(1, cores / std::max(1, detail::SideBySideComputations.load())));
+  if (threads <= 1)
+  {
+    for (int k = 0; k < total; ++k)
+    {
+      task(k / n, k % n);
+    }
+    return;
+  }
+  // Tasks are handed out step by step (k = step · n + i), so the step a task waits for was handed out before it:
+  // to a thread that is running it, or waiting for one handed out earlier still.
+  std::atomic<int> next(0);
+  std::mutex mutex;
+  std::condition_variable stepDone;
+  std::vector<int> stepsDone(n, 0);
+  bool failed = false;
+  std::vector<std::exception_ptr> errors(threads);
+  auto work = [&](int worker) {
+    try
+    {
+      for (int k = next++; k < total; k = next++)
+      {
+        const int step = k / n, chain = k % n;
+        {
+          std::unique_lock<std::mutex> lock(mutex);
+          stepDone.wait(lock, [&]() { return failed || stepsDone[chain] >= step; });
+          if (failed)
+          {
+            return;
+          }
+        }
+        task(step, chain);
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          stepsDone[chain] = step + 1;
+        }
+        stepDone.notify_all();
+      }
+    }
+    catch (...)
+    {
+      errors[worker] = std::current_exception();
+      next = total;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        failed = true;
+      }
+      stepDone.notify_all();
     }
   };
   std::vector<std::thread> pool;

@@ -176,13 +176,28 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
 
   // Per axis: one unknown per chart plane (union-find over the vertices of ±d triangles) or free vertex, unless
   // the anchor holds it; then the normal equations of the edge fit, the anchored values moved to the right. The
-  // three axes are independent: they are solved in parallel, each writing its own coordinate.
-  char solved[3] = { 1, 1, 1 };
-  ParallelFor(3, [&](int d) {
-    // Four entries per edge equation, three equations per triangle.
+  // three axes are independent, each writing its own coordinate: they run in parallel, as two steps each (the
+  // equations; the factorization and solve), which keep two cores busy with three axes.
+  struct AxisSystem
+  {
+    explicit AxisSystem(int points)
+      : Planes(points)
+    {
+    }
+    UnionFind Planes;
+    std::vector<double> HeldValue; ///< per plane root
+    std::vector<int> Unknown;      ///< per vertex; negative where the anchor holds it
+    Eigen::SparseMatrix<double> System;
+    Eigen::VectorXd Rhs;
+    bool Solved = true;
+  };
+  std::vector<AxisSystem> axes(3, AxisSystem(np));
+  auto assemble = [&](int d) {
+    UnionFind& planes = axes[d].Planes;
+    // The lower triangle of the normal equations only, which is all that SimplicialLDLT reads: three entries per
+    // edge equation, three equations per triangle.
     std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(12 * static_cast<size_t>(nt) + 4 * targets.size() + 1);
-    UnionFind planes(np);
+    triplets.reserve(9 * static_cast<size_t>(nt) + 3 * targets.size() + 1);
     for (int t = 0; t < nt; ++t)
     {
       if (labels[t] / 2 == d)
@@ -194,7 +209,8 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
     }
     constexpr int Unset = -1, Held = -2, Merged = -3;
     std::vector<int> ofRoot(np, Unset);
-    std::vector<double> heldValue(np, 0.0);
+    std::vector<double>& heldValue = axes[d].HeldValue;
+    heldValue.assign(np, 0.0);
     if (anchored)
     {
       const double tolerance = 1e-9 * std::max(BoundingBoxDiagonal(*anchor->Coordinates), 1e-300);
@@ -221,7 +237,8 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
       std::replace(ofRoot.begin(), ofRoot.end(), static_cast<int>(Merged), static_cast<int>(Unset));
     }
     int count = 0;
-    std::vector<int> unknown(np);
+    std::vector<int>& unknown = axes[d].Unknown;
+    unknown.resize(np);
     for (int v = 0; v < np; ++v)
     {
       const int root = planes.Find(v);
@@ -232,7 +249,8 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
       unknown[v] = ofRoot[root];
     }
     auto value = [&](int v) { return heldValue[planes.Find(v)]; };
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(count);
+    Eigen::VectorXd& rhs = axes[d].Rhs;
+    rhs = Eigen::VectorXd::Zero(count);
     // One equation x_b − x_a = target, weighted.
     auto equation = [&](int i, int j, double w, double target) {
       const int a = unknown[i], b = unknown[j];
@@ -252,8 +270,7 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
       }
       if (a >= 0 && b >= 0)
       {
-        triplets.emplace_back(a, b, -w);
-        triplets.emplace_back(b, a, -w);
+        triplets.emplace_back(std::max(a, b), std::min(a, b), -w);
       }
       else if (a >= 0)
       {
@@ -284,25 +301,30 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
         equation(target.Start, target.End, StiffFactor / (target.Length * target.Length), target.Length);
       }
     }
+    axes[d].System.resize(count, count);
+    axes[d].System.setFromTriplets(triplets.begin(), triplets.end());
+  };
+  auto solve = [&](int d) {
+    AxisSystem& axis = axes[d];
     Eigen::VectorXd x;
-    if (count > 0)
+    if (axis.System.rows() > 0)
     {
-      Eigen::SparseMatrix<double> system(count, count);
-      system.setFromTriplets(triplets.begin(), triplets.end());
-      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
+      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(axis.System);
       if (solver.info() != Eigen::Success)
       {
-        solved[d] = 0;
+        axis.Solved = false;
         return;
       }
-      x = solver.solve(rhs);
+      x = solver.solve(axis.Rhs);
     }
     for (int v = 0; v < np; ++v)
     {
-      result.Coordinates[v][d] = unknown[v] >= 0 ? x[unknown[v]] : value(v);
+      const int k = axis.Unknown[v];
+      result.Coordinates[v][d] = k >= 0 ? x[k] : axis.HeldValue[axis.Planes.Find(v)];
     }
-  });
-  if (!solved[0] || !solved[1] || !solved[2])
+  };
+  ParallelChains(3, 2, [&](int step, int d) { step == 0 ? assemble(d) : solve(d); });
+  if (!axes[0].Solved || !axes[1].Solved || !axes[2].Solved)
   {
     result.Solved = false;
     return result;
@@ -317,14 +339,15 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
   // Inside a chart the two in-plane coordinates of its interior vertices are not pinned by any plane. Relaxing
   // them towards the mean of their neighbours (Tutte-like sweeps, the chart's boundary fixed) unfolds what the
   // fit left folded beside a boundary or corner of a convex-enough chart, but folds non-convex ones: each
-  // chart keeps its relaxed vertices only if the triangles around them then flip less.
+  // chart keeps its relaxed vertices only if the triangles around them then flip less. A chart's relaxation
+  // reads only its own vertices and writes only its interior ones, which no other chart touches: the charts
+  // run in parallel, with the result of one after the other.
   {
     const CompressedRows& vertexTriangles = topology.GetVertexTriangles();
     const CompressedRows& neighbours = topology.GetVertexNeighbors();
     std::vector<int> chart;
     const int charts = LabelComponents(topology.GetTriangleEdgeNeighbors(), labels, chart);
     std::vector<std::vector<int>> interior(charts);
-    std::vector<Vec3> relaxed;
     for (int v = 0; v < np; ++v)
     {
       const int* begin = vertexTriangles.RowBegin(v);
@@ -338,11 +361,12 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
         interior[chart[*begin]].push_back(v);
       }
     }
-    for (int c = 0; c < charts; ++c)
-    {
+    // Outside the interior being relaxed, `relaxed` equals the fit's coordinates.
+    std::vector<Vec3> relaxed = result.Coordinates;
+    ParallelFor(charts, [&](int c) {
       if (interior[c].empty())
       {
-        continue;
+        return;
       }
       std::vector<int> around; // the triangles whose flips the relaxation of this chart can change
       for (int v : interior[c])
@@ -362,13 +386,7 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
       const int before = flips(result.Coordinates);
       if (before == 0)
       {
-        continue;
-      }
-      // `relaxed` equals the coordinates outside this chart's interior: each chart's result is copied back
-      // to one or the other.
-      if (relaxed.empty())
-      {
-        relaxed = result.Coordinates;
+        return;
       }
       const int axis = labels[vertexTriangles.RowBegin(interior[c][0])[0]] / 2;
       const int u = (axis + 1) % 3, w = (axis + 2) % 3; // the in-plane axes: the chart's plane holds `axis`
@@ -387,19 +405,14 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
           relaxed[v][w] = meanW;
         }
       }
-      const bool better = flips(relaxed) < before;
-      for (int v : interior[c])
+      if (flips(relaxed) < before)
       {
-        if (better)
+        for (int v : interior[c])
         {
           result.Coordinates[v] = relaxed[v];
         }
-        else
-        {
-          relaxed[v] = result.Coordinates[v];
-        }
       }
-    }
+    });
   }
 
   // The fit's flips, counted only when there is a bound, and only as far as it.

@@ -41,6 +41,9 @@ constexpr int StallStages = 20;
 // L-BFGS steps per ε stage. Measured on the six real models: 30 gives the same validity as 100 in a third of
 // the time (more steps per stage unfold no more patches: the stages do the work); 10 left fertility invalid.
 constexpr int PatchIterations = 30;
+// Below this many active vertices a sweep of the single-vertex untangling (about 2 µs a move) costs less than
+// starting a thread.
+constexpr size_t MinimumParallelSweep = 256;
 
 // Exact optimum of max r subject to the constraints, by enumerating the vertices of the feasible set (every
 // choice of m + 1 tight constraints). A star has about a dozen triangles, so that is at most a few hundred
@@ -436,127 +439,177 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
     return count;
   };
   int remaining = scan();
-  std::vector<Constraint> constraints;
-  std::vector<char> starFlipped;
+  // One vertex's move, when it unfolds: it reads the positions of the vertex and its neighbours and the flags of its
+  // star, and writes the vertex's position and its star's flags.
+  auto move = [&](int v, std::vector<Constraint>& constraints, std::vector<char>& starFlipped) {
+    int free[2];
+    int m = 0;
+    for (int d = 0; d < 3; ++d)
+    {
+      if (!(fixedAxes[v] & (1 << d)))
+      {
+        free[m++] = d;
+      }
+    }
+    if (m == 0 || m == 3 || (movable && !(*movable)[v]))
+    {
+      return false;
+    }
+    int flippedBefore = 0;
+    for (const int* t = vertexTriangles.RowBegin(v); t != vertexTriangles.RowEnd(v); ++t)
+    {
+      flippedBefore += isFlipped[*t];
+    }
+    if (flippedBefore == 0)
+    {
+      return false; // nothing to unfold around v
+    }
+    // Triangle (v, a, b) with label axis d and sign s: s·((a − v) × (b − v))_d = s·(a × b)_d + s·((b − a) × v)_d,
+    // linear in v; divided by the projected |b − a| it is v's distance to the line ab.
+    constraints.clear();
+    double worstBefore = std::numeric_limits<double>::infinity();
+    for (const int* t = vertexTriangles.RowBegin(v); t != vertexTriangles.RowEnd(v); ++t)
+    {
+      const Triangle& tri = mesh.Triangles[*t];
+      const int k = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
+      const Vec3& a = x[tri[(k + 1) % 3]];
+      const Vec3& b = x[tri[(k + 2) % 3]];
+      const int d = labels[*t] / 2, d1 = (d + 1) % 3, d2 = (d + 2) % 3;
+      const double s = labels[*t] % 2 == 0 ? 1.0 : -1.0;
+      const double e1 = b[d1] - a[d1], e2 = b[d2] - a[d2];
+      const double length = std::hypot(e1, e2);
+      const double area = SignedPolycubeArea(mesh, labels, x, *t);
+      if (!(length > tolerance))
+      {
+        continue; // an edge of zero projected length: v cannot change this triangle's area
+      }
+      worstBefore = std::min(worstBefore, area / length);
+      double coefficient[3] = { 0.0, 0.0, 0.0 };
+      coefficient[d1] = -s * e2 / length;
+      coefficient[d2] = s * e1 / length;
+      Constraint c;
+      c.Height = -1.0;
+      c.Bound = -s * (a[d1] * b[d2] - a[d2] * b[d1]) / length;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        if (fixedAxes[v] & (1 << axis))
+        {
+          c.Bound -= coefficient[axis] * x[v][axis];
+        }
+      }
+      for (int j = 0; j < m; ++j)
+      {
+        c.Coefficients[j] = coefficient[free[j]];
+      }
+      constraints.push_back(c);
+    }
+    if (constraints.empty())
+    {
+      return false;
+    }
+    // Stay within the bounding box of the neighbours: it bounds the program and keeps the move local.
+    for (int j = 0; j < m; ++j)
+    {
+      double lo = x[v][free[j]], hi = lo;
+      for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
+      {
+        lo = std::min(lo, x[*w][free[j]]);
+        hi = std::max(hi, x[*w][free[j]]);
+      }
+      Constraint low, high;
+      low.Coefficients[j] = 1.0;
+      low.Bound = lo;
+      high.Coefficients[j] = -1.0;
+      high.Bound = -hi;
+      constraints.push_back(low);
+      constraints.push_back(high);
+    }
+    double centre[2];
+    const double r = ChebyshevCentre(constraints, m, tolerance, centre);
+    if (!(r > worstBefore + tolerance))
+    {
+      return false;
+    }
+    const Vec3 previous = x[v];
+    for (int j = 0; j < m; ++j)
+    {
+      x[v][free[j]] = centre[j];
+    }
+    const int* star = vertexTriangles.RowBegin(v);
+    starFlipped.assign(vertexTriangles.RowSize(v), 0);
+    int flippedAfter = 0;
+    for (size_t i = 0; i < starFlipped.size(); ++i)
+    {
+      starFlipped[i] = flipped(star[i]) ? 1 : 0;
+      flippedAfter += starFlipped[i];
+    }
+    if (flippedAfter > flippedBefore)
+    {
+      x[v] = previous;
+      return false;
+    }
+    for (size_t i = 0; i < starFlipped.size(); ++i)
+    {
+      isFlipped[star[i]] = starFlipped[i];
+    }
+    return true;
+  };
+  std::vector<char> isActive(mesh.NumberOfPoints(), 0);
   for (int sweep = 0; sweep < maxSweeps && remaining > 0; ++sweep)
   {
     std::sort(active.begin(), active.end());
     active.erase(std::unique(active.begin(), active.end()), active.end());
-    bool moved = false;
-    for (int v : active)
+    // Active vertices that are not neighbours read nothing the other moves: the classes of active vertices linked
+    // through neighbours are swept in parallel, each in the increasing order of one sweep over all (a small sweep
+    // stays one class, not worth the threads).
+    std::vector<std::vector<int>> classes;
+    if (active.size() < MinimumParallelSweep)
     {
-      int free[2];
-      int m = 0;
-      for (int d = 0; d < 3; ++d)
+      classes.push_back(active);
+    }
+    else
+    {
+      for (int v : active)
       {
-        if (!(fixedAxes[v] & (1 << d)))
+        isActive[v] = 1;
+      }
+      for (int seed : active)
+      {
+        if (isActive[seed] != 1)
         {
-          free[m++] = d;
+          continue;
         }
-      }
-      if (m == 0 || m == 3 || (movable && !(*movable)[v]))
-      {
-        continue;
-      }
-      int flippedBefore = 0;
-      for (const int* t = vertexTriangles.RowBegin(v); t != vertexTriangles.RowEnd(v); ++t)
-      {
-        flippedBefore += isFlipped[*t];
-      }
-      if (flippedBefore == 0)
-      {
-        continue; // nothing to unfold around v
-      }
-      // Triangle (v, a, b) with label axis d and sign s: s·((a − v) × (b − v))_d = s·(a × b)_d + s·((b − a) × v)_d,
-      // linear in v; divided by the projected |b − a| it is v's distance to the line ab.
-      constraints.clear();
-      double worstBefore = std::numeric_limits<double>::infinity();
-      for (const int* t = vertexTriangles.RowBegin(v); t != vertexTriangles.RowEnd(v); ++t)
-      {
-        const Triangle& tri = mesh.Triangles[*t];
-        const int k = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
-        const Vec3& a = x[tri[(k + 1) % 3]];
-        const Vec3& b = x[tri[(k + 2) % 3]];
-        const int d = labels[*t] / 2, d1 = (d + 1) % 3, d2 = (d + 2) % 3;
-        const double s = labels[*t] % 2 == 0 ? 1.0 : -1.0;
-        const double e1 = b[d1] - a[d1], e2 = b[d2] - a[d2];
-        const double length = std::hypot(e1, e2);
-        const double area = SignedPolycubeArea(mesh, labels, x, *t);
-        if (!(length > tolerance))
+        std::vector<int> members{ seed };
+        isActive[seed] = 2;
+        for (size_t i = 0; i < members.size(); ++i)
         {
-          continue; // an edge of zero projected length: v cannot change this triangle's area
-        }
-        worstBefore = std::min(worstBefore, area / length);
-        double coefficient[3] = { 0.0, 0.0, 0.0 };
-        coefficient[d1] = -s * e2 / length;
-        coefficient[d2] = s * e1 / length;
-        Constraint c;
-        c.Height = -1.0;
-        c.Bound = -s * (a[d1] * b[d2] - a[d2] * b[d1]) / length;
-        for (int axis = 0; axis < 3; ++axis)
-        {
-          if (fixedAxes[v] & (1 << axis))
+          for (const int* w = neighbours.RowBegin(members[i]); w != neighbours.RowEnd(members[i]); ++w)
           {
-            c.Bound -= coefficient[axis] * x[v][axis];
+            if (isActive[*w] == 1)
+            {
+              isActive[*w] = 2;
+              members.push_back(*w);
+            }
           }
         }
-        for (int j = 0; j < m; ++j)
-        {
-          c.Coefficients[j] = coefficient[free[j]];
-        }
-        constraints.push_back(c);
+        std::sort(members.begin(), members.end());
+        classes.push_back(std::move(members));
       }
-      if (constraints.empty())
+      for (int v : active)
       {
-        continue;
+        isActive[v] = 0;
       }
-      // Stay within the bounding box of the neighbours: it bounds the program and keeps the move local.
-      for (int j = 0; j < m; ++j)
-      {
-        double lo = x[v][free[j]], hi = lo;
-        for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
-        {
-          lo = std::min(lo, x[*w][free[j]]);
-          hi = std::max(hi, x[*w][free[j]]);
-        }
-        Constraint low, high;
-        low.Coefficients[j] = 1.0;
-        low.Bound = lo;
-        high.Coefficients[j] = -1.0;
-        high.Bound = -hi;
-        constraints.push_back(low);
-        constraints.push_back(high);
-      }
-      double centre[2];
-      const double r = ChebyshevCentre(constraints, m, tolerance, centre);
-      if (!(r > worstBefore + tolerance))
-      {
-        continue;
-      }
-      const Vec3 previous = x[v];
-      for (int j = 0; j < m; ++j)
-      {
-        x[v][free[j]] = centre[j];
-      }
-      const int* star = vertexTriangles.RowBegin(v);
-      starFlipped.assign(vertexTriangles.RowSize(v), 0);
-      int flippedAfter = 0;
-      for (size_t i = 0; i < starFlipped.size(); ++i)
-      {
-        starFlipped[i] = flipped(star[i]) ? 1 : 0;
-        flippedAfter += starFlipped[i];
-      }
-      if (flippedAfter > flippedBefore)
-      {
-        x[v] = previous;
-        continue;
-      }
-      for (size_t i = 0; i < starFlipped.size(); ++i)
-      {
-        isFlipped[star[i]] = starFlipped[i];
-      }
-      moved = true;
     }
+    std::vector<char> movedIn(classes.size(), 0);
+    ParallelFor(static_cast<int>(classes.size()), [&](int c) {
+      std::vector<Constraint> constraints;
+      std::vector<char> starFlipped;
+      for (int v : classes[c])
+      {
+        movedIn[c] = move(v, constraints, starFlipped) || movedIn[c];
+      }
+    });
+    const bool moved = std::find(movedIn.begin(), movedIn.end(), 1) != movedIn.end();
     const int before = remaining;
     remaining = scan();
     if (!moved || before - remaining < std::max(1, before / 100))

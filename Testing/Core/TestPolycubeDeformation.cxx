@@ -2,7 +2,11 @@
 // planes in order and no triangle flipped. An anchored re-solve holds the anchored vertices exactly, and when its
 // anchor splits one chart plane in two (as a relabelling that merges two charts leaves it), that plane is solved
 // for, and the fit puts it back where the edges ask. A fit that flips more than the caller's hopeless bound is
-// returned without the single-vertex untangling.
+// returned without the single-vertex untangling. The fit of a sphere with scattered wrong labels (solves, chart
+// relaxation and single-vertex untangling, each in parallel) gives the same coordinates bit for bit on one thread
+// and on all.
+#include "Curvature.h"
+#include "Parallel.h"
 #include "PolycubeDeformation.h"
 #include "TestHarness.h"
 #include "TestMeshes.h"
@@ -10,6 +14,8 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <memory>
+#include <thread>
 
 using namespace polycubehex;
 
@@ -42,10 +48,45 @@ double PlaneSpread(const TriangleMesh& mesh, const std::vector<int>& labels, con
   return hi - lo;
 }
 
+// Every triangle labelled by its normal's nearest axis direction, but one in eight by a label of its own: the fit
+// folds around those, so that the single-vertex untangling sweeps hundreds of vertices.
+void OneThreadAndAll()
+{
+  const TriangleMesh sphere = testmeshes::Icosphere(4);
+  const MeshTopology topology(sphere);
+  const std::vector<Vec3> normals = TriangleNormals(sphere);
+  std::vector<int> labels(sphere.NumberOfTriangles());
+  std::uint32_t state = 2024u;
+  for (int t = 0; t < sphere.NumberOfTriangles(); ++t)
+  {
+    int best = 0;
+    for (int label = 1; label < 6; ++label)
+    {
+      const double sign = label % 2 == 0 ? 1.0 : -1.0, bestSign = best % 2 == 0 ? 1.0 : -1.0;
+      best = sign * normals[t][label / 2] > bestSign * normals[t][best / 2] ? label : best;
+    }
+    state = state * 1664525u + 1013904223u;
+    labels[t] = (state >> 29) == 0 ? static_cast<int>((state >> 8) % 6) : best;
+  }
+  const PolycubeSurface fitted = DeformToPolycube(sphere, topology, labels, {}, {}, nullptr, 0);
+  CHECK(fitted.FlippedTriangles >= 100);
+  const PolycubeSurface all = DeformToPolycube(sphere, topology, labels, {});
+  CHECK(all.Solved && all.FlippedTriangles < fitted.FlippedTriangles);
+  // Enough shares of the cores that every parallel loop of this thread runs on one thread.
+  std::vector<std::unique_ptr<CoreShare>> shares;
+  for (unsigned k = 0; k < std::max(1u, std::thread::hardware_concurrency()); ++k)
+  {
+    shares.push_back(std::make_unique<CoreShare>());
+  }
+  const PolycubeSurface one = DeformToPolycube(sphere, topology, labels, {});
+  CHECK(one.Coordinates == all.Coordinates);
+  CHECK_EQUAL(one.FlippedTriangles, all.FlippedTriangles);
+}
 } // namespace
 
 int main()
 {
+  OneThreadAndAll();
   constexpr int n = 8;
   std::vector<int> labels;
   TriangleMesh mesh = testmeshes::GridBox(n, 2.0, 1.0, 1.5, labels);

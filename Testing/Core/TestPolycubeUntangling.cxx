@@ -1,7 +1,8 @@
 // PolycubeUntangling: a vertex dragged out of its star's kernel comes back inside it along its free axes only,
 // inside a chart (two free axes) and on a polycube edge (one), and a corner (no free axis) never moves. The
 // patch layouts unfold two folds far apart as two patches, in the chart's plane, the same with or without a
-// cache, and a second call reuses the cached layouts. ParallelFor runs every task once and passes exceptions on.
+// cache, and a second call reuses the cached layouts. ParallelFor runs every task once and passes exceptions on;
+// ParallelChains runs each chain's steps in order.
 #include "Parallel.h"
 #include "PolycubeUntangling.h"
 #include "TestHarness.h"
@@ -132,10 +133,41 @@ void TestParallelFor()
   CHECK(thrown);
 }
 
+// Every step of every chain runs once, after the chain's step before it; an exception passes on without leaving a
+// thread waiting for the step that threw.
+void TestParallelChains()
+{
+  constexpr int chains = 7, steps = 5;
+  std::vector<std::vector<int>> done(chains);
+  polycubehex::ParallelChains(chains, steps, [&](int step, int chain) { done[chain].push_back(step); });
+  bool inOrder = true;
+  for (const std::vector<int>& chain : done)
+  {
+    inOrder = inOrder && chain == std::vector<int>{ 0, 1, 2, 3, 4 };
+  }
+  CHECK(inOrder);
+  bool thrown = false;
+  try
+  {
+    polycubehex::ParallelChains(chains, steps, [](int step, int chain) {
+      if (step == 1 && chain == 3)
+      {
+        throw std::runtime_error("step 1 of chain 3");
+      }
+    });
+  }
+  catch (const std::runtime_error& e)
+  {
+    thrown = std::string(e.what()) == "step 1 of chain 3";
+  }
+  CHECK(thrown);
+}
+
 int main()
 {
   TestPatches();
   TestParallelFor();
+  TestParallelChains();
   TriangleMesh mesh;
   std::vector<int> labels;
   BentStrip(4, mesh, labels);
