@@ -10,7 +10,9 @@
  * maximizes the smallest distance to the opposite edges (the Chebyshev centre of the star's kernel, a linear
  * program in at most three unknowns, solved exactly by enumerating its vertices) unfolds the whole star
  * whenever the kernel is not empty, and otherwise lifts its worst triangle. Vertices around flipped triangles
- * move, in index order, sweep after sweep, while a sweep lowers the number of flipped triangles.
+ * move, in index order, sweep after sweep, while a sweep lowers the number of flipped triangles. A move sees only
+ * its vertex's neighbours, so the classes of moving vertices linked through neighbours are swept in parallel,
+ * with the result of one sweep in index order.
  *
  * Preconditions: `labels` and `coordinates` come from DeformToPolycube on the same mesh (every chart planar).
  */
