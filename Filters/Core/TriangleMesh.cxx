@@ -1,5 +1,7 @@
 #include "TriangleMesh.h"
 
+#include "Parallel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,25 +11,45 @@
 namespace polycubehex
 {
 
-CompressedRows CompressedRowsFromPairs(int numberOfRows, std::vector<std::pair<int, int>>& pairs, bool unique)
+CompressedRows CompressedRowsFromPairs(int numberOfRows, const std::vector<std::pair<int, int>>& pairs, bool unique)
 {
-  std::sort(pairs.begin(), pairs.end());
-  if (unique)
-  {
-    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  }
+  // Bucketed by row, then each (short) row sorted: the pairs' sorted order, without sorting them all.
   CompressedRows rows;
   rows.Offsets.assign(numberOfRows + 1, 0);
-  rows.Indices.reserve(pairs.size());
   for (const auto& p : pairs)
   {
     ++rows.Offsets[p.first + 1];
-    rows.Indices.push_back(p.second);
   }
   for (int r = 0; r < numberOfRows; ++r)
   {
     rows.Offsets[r + 1] += rows.Offsets[r];
   }
+  rows.Indices.resize(pairs.size());
+  std::vector<int> fill(rows.Offsets.begin(), rows.Offsets.end() - 1);
+  for (const auto& p : pairs)
+  {
+    rows.Indices[fill[p.first]++] = p.second;
+  }
+  int kept = 0;
+  for (int r = 0; r < numberOfRows; ++r)
+  {
+    int* begin = rows.Indices.data() + rows.Offsets[r];
+    int* end = rows.Indices.data() + rows.Offsets[r + 1];
+    std::sort(begin, end);
+    if (unique)
+    {
+      end = std::unique(begin, end);
+    }
+    rows.Offsets[r] = kept;
+    int* to = rows.Indices.data() + kept;
+    if (to != begin) // rows only move towards the front, after duplicates removed before them
+    {
+      std::copy(begin, end, to);
+    }
+    kept += static_cast<int>(end - begin);
+  }
+  rows.Offsets[numberOfRows] = kept;
+  rows.Indices.resize(kept);
   return rows;
 }
 
@@ -112,40 +134,64 @@ MeshTopology::MeshTopology(const TriangleMesh& mesh)
   this->TriangleEdgeNeighbors = CompressedRowsFromPairs(nt, triangleTriangle, true);
 }
 
+namespace
+{
+// The rows of `parts`, one after the other.
+CompressedRows ConcatenateRows(const std::vector<CompressedRows>& parts)
+{
+  CompressedRows rows;
+  for (const CompressedRows& part : parts)
+  {
+    const int base = static_cast<int>(rows.Indices.size());
+    for (int r = 0; r < part.NumberOfRows(); ++r)
+    {
+      rows.Offsets.push_back(base + part.Offsets[r + 1]);
+    }
+    rows.Indices.insert(rows.Indices.end(), part.Indices.begin(), part.Indices.end());
+  }
+  return rows;
+}
+} // namespace
+
 CompressedRows RingNeighborhoods(const CompressedRows& adjacency, int omega)
 {
   const int n = adjacency.NumberOfRows();
-  CompressedRows rings;
-  rings.Offsets.reserve(n + 1);
-  // A stamp per element avoids clearing a visited array for every row.
-  std::vector<int> stamp(n, -1);
-  std::vector<int> ring, next;
-  for (int r = 0; r < n; ++r)
-  {
-    ring.assign(1, r);
-    stamp[r] = r;
-    rings.Indices.push_back(r);
-    for (int k = 1; k <= omega && !ring.empty(); ++k)
+  // Blocks of rows in parallel, each with its own visited stamps (a stamp per element avoids clearing a visited
+  // array for every row), laid end to end in block order: the same rows on any number of threads.
+  constexpr int BlockRows = 4096;
+  const int blocks = (n + BlockRows - 1) / BlockRows;
+  std::vector<CompressedRows> parts(blocks);
+  ParallelFor(blocks, [&](int block) {
+    CompressedRows& part = parts[block];
+    std::vector<int> stamp(n, -1);
+    std::vector<int> ring, next;
+    for (int r = block * BlockRows; r < std::min(n, (block + 1) * BlockRows); ++r)
     {
-      next.clear();
-      for (int x : ring)
+      ring.assign(1, r);
+      stamp[r] = r;
+      part.Indices.push_back(r);
+      for (int k = 1; k <= omega && !ring.empty(); ++k)
       {
-        for (const int* y = adjacency.RowBegin(x); y != adjacency.RowEnd(x); ++y)
+        next.clear();
+        for (int x : ring)
         {
-          if (stamp[*y] != r)
+          for (const int* y = adjacency.RowBegin(x); y != adjacency.RowEnd(x); ++y)
           {
-            stamp[*y] = r;
-            next.push_back(*y);
+            if (stamp[*y] != r)
+            {
+              stamp[*y] = r;
+              next.push_back(*y);
+            }
           }
         }
+        std::sort(next.begin(), next.end());
+        part.Indices.insert(part.Indices.end(), next.begin(), next.end());
+        ring.swap(next);
       }
-      std::sort(next.begin(), next.end());
-      rings.Indices.insert(rings.Indices.end(), next.begin(), next.end());
-      ring.swap(next);
+      part.Offsets.push_back(static_cast<int>(part.Indices.size()));
     }
-    rings.Offsets.push_back(static_cast<int>(rings.Indices.size()));
-  }
-  return rings;
+  });
+  return ConcatenateRows(parts);
 }
 
 CompressedRows MeshTopology::VertexRings(int omega) const
@@ -155,35 +201,39 @@ CompressedRows MeshTopology::VertexRings(int omega) const
 
 CompressedRows MeshTopology::TriangleRings(int omega) const
 {
-  // Triangles sharing at least one vertex, each row sorted: the triangles around the three corners, merged.
+  // Triangles sharing at least one vertex, each row sorted: the triangles around the three corners, merged; in
+  // blocks of triangles in parallel, laid end to end in block order.
   const int nt = this->NumberOfTriangles();
-  CompressedRows vertexSharing;
-  vertexSharing.Offsets.reserve(nt + 1);
-  vertexSharing.Indices.reserve(13 * static_cast<size_t>(nt));
-  std::vector<int> row;
-  for (int t = 0; t < nt; ++t)
-  {
-    row.clear();
-    // Its corners: the ends of one of its edges and the end of a second edge that is not on the first.
-    const std::array<int, 2>& a = this->EdgeVertices[this->TriangleEdgeIds[t][0]];
-    const std::array<int, 2>& b = this->EdgeVertices[this->TriangleEdgeIds[t][1]];
-    const int third = b[0] != a[0] && b[0] != a[1] ? b[0] : b[1];
-    for (int v : { a[0], a[1], third })
+  constexpr int BlockRows = 4096;
+  const int blocks = (nt + BlockRows - 1) / BlockRows;
+  std::vector<CompressedRows> parts(blocks);
+  ParallelFor(blocks, [&](int block) {
+    CompressedRows& part = parts[block];
+    std::vector<int> row;
+    for (int t = block * BlockRows; t < std::min(nt, (block + 1) * BlockRows); ++t)
     {
-      for (const int* u = this->VertexTriangles.RowBegin(v); u != this->VertexTriangles.RowEnd(v); ++u)
+      row.clear();
+      // Its corners: the ends of one of its edges and the end of a second edge that is not on the first.
+      const std::array<int, 2>& a = this->EdgeVertices[this->TriangleEdgeIds[t][0]];
+      const std::array<int, 2>& b = this->EdgeVertices[this->TriangleEdgeIds[t][1]];
+      const int third = b[0] != a[0] && b[0] != a[1] ? b[0] : b[1];
+      for (int v : { a[0], a[1], third })
       {
-        if (*u != t)
+        for (const int* u = this->VertexTriangles.RowBegin(v); u != this->VertexTriangles.RowEnd(v); ++u)
         {
-          row.push_back(*u);
+          if (*u != t)
+          {
+            row.push_back(*u);
+          }
         }
       }
+      std::sort(row.begin(), row.end());
+      row.erase(std::unique(row.begin(), row.end()), row.end());
+      part.Indices.insert(part.Indices.end(), row.begin(), row.end());
+      part.Offsets.push_back(static_cast<int>(part.Indices.size()));
     }
-    std::sort(row.begin(), row.end());
-    row.erase(std::unique(row.begin(), row.end()), row.end());
-    vertexSharing.Indices.insert(vertexSharing.Indices.end(), row.begin(), row.end());
-    vertexSharing.Offsets.push_back(static_cast<int>(vertexSharing.Indices.size()));
-  }
-  return RingNeighborhoods(vertexSharing, omega);
+  });
+  return RingNeighborhoods(ConcatenateRows(parts), omega);
 }
 
 double BoundingBoxDiagonal(const std::vector<Vec3>& points)

@@ -45,8 +45,9 @@ struct CompressedRows
   const int* RowEnd(int r) const { return this->Indices.data() + this->Offsets[r + 1]; }
 };
 
-/// Compressed rows from (row, value) pairs, which it sorts (and deduplicates when `unique`).
-CompressedRows CompressedRowsFromPairs(int numberOfRows, std::vector<std::pair<int, int>>& pairs, bool unique);
+/// Compressed rows from (row, value) pairs: row r holds the values of its pairs in increasing order (once each when
+/// `unique`).
+CompressedRows CompressedRowsFromPairs(int numberOfRows, const std::vector<std::pair<int, int>>& pairs, bool unique);
 
 /**
  * Edges and incidences of a triangle mesh. Edge e joins EdgeVertices[e][0] < EdgeVertices[e][1];

@@ -1,10 +1,15 @@
-// Adjacency and ω-ring neighbourhoods against closed-form counts on the icosahedron and a valence-6 torus.
+// Adjacency and ω-ring neighbourhoods against closed-form counts on the icosahedron and a valence-6 torus, and
+// against plain versions (breadth-first search, sorting all pairs) on an icosphere.
 #include "TestHarness.h"
 #include "TestMeshes.h"
 #include "TriangleMesh.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <functional>
+#include <utility>
+#include <vector>
 
 using namespace polycubehex;
 
@@ -88,6 +93,106 @@ void TestRegularTorus()
   CHECK_NEAR(SignedVolume(mesh), 2.0 * std::acos(-1.0) * std::acos(-1.0) * 2.0 * 0.25, 0.05 * 9.87);
 }
 
+// The rings of a mesh large enough to be computed in several blocks of rows, against a plain breadth-first search
+// (each ring sorted, after the element itself); and compressed rows against the sorted, deduplicated pairs.
+void TestAgainstPlainVersions()
+{
+  const TriangleMesh mesh = testmeshes::Icosphere(4); // 5120 triangles
+  const MeshTopology topology(mesh);
+  // Rows of ω rings by a plain breadth-first search over `neighbours(r)`.
+  auto plainRings = [](int n, int omega, const std::function<std::vector<int>(int)>& neighbours) {
+    std::vector<std::vector<int>> rows(n);
+    for (int r = 0; r < n; ++r)
+    {
+      std::vector<int> ring{ r }, seen{ r };
+      rows[r] = { r };
+      for (int k = 1; k <= omega; ++k)
+      {
+        std::vector<int> next;
+        for (int x : ring)
+        {
+          for (int y : neighbours(x))
+          {
+            if (std::find(seen.begin(), seen.end(), y) == seen.end())
+            {
+              seen.push_back(y);
+              next.push_back(y);
+            }
+          }
+        }
+        std::sort(next.begin(), next.end());
+        rows[r].insert(rows[r].end(), next.begin(), next.end());
+        ring = next;
+      }
+    }
+    return rows;
+  };
+  auto sameRows = [](const CompressedRows& rows, const std::vector<std::vector<int>>& expected) {
+    bool same = rows.NumberOfRows() == static_cast<int>(expected.size());
+    for (int r = 0; r < rows.NumberOfRows() && same; ++r)
+    {
+      same = std::vector<int>(rows.RowBegin(r), rows.RowEnd(r)) == expected[r];
+    }
+    return same;
+  };
+  const CompressedRows& edgeNeighbours = topology.GetTriangleEdgeNeighbors();
+  const int nt = mesh.NumberOfTriangles();
+  CHECK(sameRows(RingNeighborhoods(edgeNeighbours, 3), plainRings(nt, 3, [&](int t) {
+    return std::vector<int>(edgeNeighbours.RowBegin(t), edgeNeighbours.RowEnd(t));
+  })));
+  // Triangle rings grow through shared vertices.
+  std::vector<std::vector<int>> trianglesAt(mesh.NumberOfPoints());
+  for (int t = 0; t < nt; ++t)
+  {
+    for (int v : mesh.Triangles[t])
+    {
+      trianglesAt[v].push_back(t);
+    }
+  }
+  CHECK(sameRows(topology.TriangleRings(2), plainRings(nt, 2, [&](int t) {
+    std::vector<int> around;
+    for (int v : mesh.Triangles[t])
+    {
+      for (int u : trianglesAt[v])
+      {
+        if (u != t && std::find(around.begin(), around.end(), u) == around.end())
+        {
+          around.push_back(u);
+        }
+      }
+    }
+    return around;
+  })));
+
+  std::vector<std::pair<int, int>> pairs;
+  std::uint32_t state = 7u;
+  for (int i = 0; i < 20000; ++i)
+  {
+    state = state * 1664525u + 1013904223u;
+    pairs.emplace_back(static_cast<int>((state >> 8) % 500), static_cast<int>((state >> 20) % 40));
+  }
+  for (bool unique : { false, true })
+  {
+    std::vector<std::pair<int, int>> sorted = pairs;
+    std::sort(sorted.begin(), sorted.end());
+    if (unique)
+    {
+      sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+    }
+    const CompressedRows rows = CompressedRowsFromPairs(600, pairs, unique);
+    std::vector<std::pair<int, int>> back;
+    for (int r = 0; r < rows.NumberOfRows(); ++r)
+    {
+      for (const int* v = rows.RowBegin(r); v != rows.RowEnd(r); ++v)
+      {
+        back.emplace_back(r, *v);
+      }
+    }
+    CHECK_EQUAL(rows.NumberOfRows(), 600);
+    CHECK(back == sorted);
+  }
+}
+
 void TestBoundingBoxAndArea()
 {
   TriangleMesh m;
@@ -102,6 +207,7 @@ int main()
 {
   TestIcosahedron();
   TestRegularTorus();
+  TestAgainstPlainVersions();
   TestBoundingBoxAndArea();
   return testharness::Finish("TestTriangleMesh");
 }
