@@ -559,9 +559,9 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
   {
     std::sort(active.begin(), active.end());
     active.erase(std::unique(active.begin(), active.end()), active.end());
-    // Active vertices that are not neighbours read nothing the other moves: the classes of active vertices linked
-    // through neighbours are swept in parallel, each in the increasing order of one sweep over all (a small sweep
-    // stays one class, not worth the threads).
+    // A move reads nothing that the move of an active vertex which is not its neighbour writes: the classes of
+    // active vertices linked through neighbours are swept in parallel, each in the increasing order of one sweep
+    // over all (a small sweep stays one class, not worth the threads).
     std::vector<std::vector<int>> classes;
     if (active.size() < MinimumParallelSweep)
     {
