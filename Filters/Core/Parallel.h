@@ -37,37 +37,20 @@ public:
   CoreShare& operator=(const CoreShare&) = delete;
 };
 
-/// Calls task(i) for i in [0, n), on up to std::thread::hardware_concurrency() threads (shared, see CoreShare),
-/// and rethrows the first exception a task threw once all have finished.
-template <typename Task>
-void ParallelFor(int n, const Task& task)
+namespace detail
+{
+// How many threads `tasks` independent tasks get: the cores shared among the computations side by side.
+inline int ThreadsFor(int tasks)
 {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int threads = std::min(n, std::max(1, cores / std::max(1, detail::SideBySideComputations.load())));
-  if (threads <= 1)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      task(i);
-    }
-    return;
-  }
-  std::atomic<int> next(0);
-  std::vector<std::exception_ptr> errors(threads);
-  auto work = [&](int worker) {
-    try
-    {
-      for (int i = next++; i < n; i = next++)
-      {
-        task(i);
-      }
-    }
-    catch (...)
-    {
-      errors[worker] = std::current_exception();
-      next = n;
-    }
-  };
+  return std::min(tasks, std::max(1, cores / std::max(1, SideBySideComputations.load())));
+}
+
+// Runs work(worker) for worker in [0, threads), the first on this thread, and rethrows the first exception that
+// a worker caught and stored in errors[worker] once all have finished.
+template <typename Work>
+void RunWorkers(int threads, std::vector<std::exception_ptr>& errors, const Work& work)
+{
   std::vector<std::thread> pool;
   for (int worker = 1; worker < threads; ++worker)
   {
@@ -86,6 +69,39 @@ void ParallelFor(int n, const Task& task)
     }
   }
 }
+} // namespace detail
+
+/// Calls task(i) for i in [0, n), on up to std::thread::hardware_concurrency() threads (shared, see CoreShare),
+/// and rethrows the first exception a task threw once all have finished.
+template <typename Task>
+void ParallelFor(int n, const Task& task)
+{
+  const int threads = detail::ThreadsFor(n);
+  if (threads <= 1)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      task(i);
+    }
+    return;
+  }
+  std::atomic<int> next(0);
+  std::vector<std::exception_ptr> errors(threads);
+  detail::RunWorkers(threads, errors, [&](int worker) {
+    try
+    {
+      for (int i = next++; i < n; i = next++)
+      {
+        task(i);
+      }
+    }
+    catch (...)
+    {
+      errors[worker] = std::current_exception();
+      next = n;
+    }
+  });
+}
 
 /// Calls task(step, i) for every chain i in [0, n) and step in [0, steps), each step of a chain after the one
 /// before it, on up to std::thread::hardware_concurrency() threads (shared, see CoreShare); rethrows the first
@@ -95,8 +111,7 @@ template <typename Task>
 void ParallelChains(int n, int steps, const Task& task)
 {
   const int total = n * steps;
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int threads = std::min(total, std::max(1, cores / std::max(1, detail::SideBySideComputations.load())));
+  const int threads = detail::ThreadsFor(total);
   if (threads <= 1)
   {
     for (int k = 0; k < total; ++k)
@@ -113,7 +128,7 @@ void ParallelChains(int n, int steps, const Task& task)
   std::vector<int> stepsDone(n, 0);
   bool failed = false;
   std::vector<std::exception_ptr> errors(threads);
-  auto work = [&](int worker) {
+  detail::RunWorkers(threads, errors, [&](int worker) {
     try
     {
       for (int k = next++; k < total; k = next++)
@@ -145,24 +160,7 @@ void ParallelChains(int n, int steps, const Task& task)
       }
       stepDone.notify_all();
     }
-  };
-  std::vector<std::thread> pool;
-  for (int worker = 1; worker < threads; ++worker)
-  {
-    pool.emplace_back(work, worker);
-  }
-  work(0);
-  for (std::thread& thread : pool)
-  {
-    thread.join();
-  }
-  for (const std::exception_ptr& error : errors)
-  {
-    if (error)
-    {
-      std::rethrow_exception(error);
-    }
-  }
+  });
 }
 
 /// Calls task(i) for i in [0, n) in chunks of `chunkSize` consecutive indices, the chunks in parallel. The
