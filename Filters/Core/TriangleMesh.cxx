@@ -136,10 +136,26 @@ MeshTopology::MeshTopology(const TriangleMesh& mesh)
 
 namespace
 {
-// The rows of `parts`, one after the other.
-CompressedRows ConcatenateRows(const std::vector<CompressedRows>& parts)
+// Rows 0..n−1, built in parallel blocks of rows and laid end to end in block order: the same rows on any number
+// of threads. appendRow(r, scratch, indices) appends row r to `indices`; each block has its own `scratch`, a copy
+// of `initial`.
+template <typename Scratch, typename AppendRow>
+CompressedRows RowsInBlocks(int n, const Scratch& initial, const AppendRow& appendRow)
 {
+  constexpr int BlockRows = 4096;
+  const int blocks = (n + BlockRows - 1) / BlockRows;
+  std::vector<CompressedRows> parts(blocks);
+  ParallelFor(blocks, [&](int block) {
+    Scratch scratch = initial;
+    CompressedRows& part = parts[block];
+    for (int r = block * BlockRows; r < std::min(n, (block + 1) * BlockRows); ++r)
+    {
+      appendRow(r, scratch, part.Indices);
+      part.Offsets.push_back(static_cast<int>(part.Indices.size()));
+    }
+  });
   CompressedRows rows;
+  rows.Offsets.reserve(n + 1);
   for (const CompressedRows& part : parts)
   {
     const int base = static_cast<int>(rows.Indices.size());
@@ -156,20 +172,18 @@ CompressedRows ConcatenateRows(const std::vector<CompressedRows>& parts)
 CompressedRows RingNeighborhoods(const CompressedRows& adjacency, int omega)
 {
   const int n = adjacency.NumberOfRows();
-  // Blocks of rows in parallel, each with its own visited stamps (a stamp per element avoids clearing a visited
-  // array for every row), laid end to end in block order: the same rows on any number of threads.
-  constexpr int BlockRows = 4096;
-  const int blocks = (n + BlockRows - 1) / BlockRows;
-  std::vector<CompressedRows> parts(blocks);
-  ParallelFor(blocks, [&](int block) {
-    CompressedRows& part = parts[block];
-    std::vector<int> stamp(n, -1);
-    std::vector<int> ring, next;
-    for (int r = block * BlockRows; r < std::min(n, (block + 1) * BlockRows); ++r)
-    {
+  // A stamp per element avoids clearing a visited array for every row.
+  struct Scratch
+  {
+    std::vector<int> Stamp, Ring, Next;
+  };
+  return RowsInBlocks(n, Scratch{ std::vector<int>(n, -1), {}, {} },
+    [&](int r, Scratch& scratch, std::vector<int>& indices) {
+      std::vector<int>& ring = scratch.Ring;
+      std::vector<int>& next = scratch.Next;
       ring.assign(1, r);
-      stamp[r] = r;
-      part.Indices.push_back(r);
+      scratch.Stamp[r] = r;
+      indices.push_back(r);
       for (int k = 1; k <= omega && !ring.empty(); ++k)
       {
         next.clear();
@@ -177,21 +191,18 @@ CompressedRows RingNeighborhoods(const CompressedRows& adjacency, int omega)
         {
           for (const int* y = adjacency.RowBegin(x); y != adjacency.RowEnd(x); ++y)
           {
-            if (stamp[*y] != r)
+            if (scratch.Stamp[*y] != r)
             {
-              stamp[*y] = r;
+              scratch.Stamp[*y] = r;
               next.push_back(*y);
             }
           }
         }
         std::sort(next.begin(), next.end());
-        part.Indices.insert(part.Indices.end(), next.begin(), next.end());
+        indices.insert(indices.end(), next.begin(), next.end());
         ring.swap(next);
       }
-      part.Offsets.push_back(static_cast<int>(part.Indices.size()));
-    }
-  });
-  return ConcatenateRows(parts);
+    });
 }
 
 CompressedRows MeshTopology::VertexRings(int omega) const
@@ -201,17 +212,9 @@ CompressedRows MeshTopology::VertexRings(int omega) const
 
 CompressedRows MeshTopology::TriangleRings(int omega) const
 {
-  // Triangles sharing at least one vertex, each row sorted: the triangles around the three corners, merged; in
-  // blocks of triangles in parallel, laid end to end in block order.
-  const int nt = this->NumberOfTriangles();
-  constexpr int BlockRows = 4096;
-  const int blocks = (nt + BlockRows - 1) / BlockRows;
-  std::vector<CompressedRows> parts(blocks);
-  ParallelFor(blocks, [&](int block) {
-    CompressedRows& part = parts[block];
-    std::vector<int> row;
-    for (int t = block * BlockRows; t < std::min(nt, (block + 1) * BlockRows); ++t)
-    {
+  // Triangles sharing at least one vertex, each row sorted: the triangles around the three corners, merged.
+  const CompressedRows vertexSharing =
+    RowsInBlocks(this->NumberOfTriangles(), std::vector<int>(), [&](int t, std::vector<int>& row, std::vector<int>& indices) {
       row.clear();
       // Its corners: the ends of one of its edges and the end of a second edge that is not on the first.
       const std::array<int, 2>& a = this->EdgeVertices[this->TriangleEdgeIds[t][0]];
@@ -229,11 +232,9 @@ CompressedRows MeshTopology::TriangleRings(int omega) const
       }
       std::sort(row.begin(), row.end());
       row.erase(std::unique(row.begin(), row.end()), row.end());
-      part.Indices.insert(part.Indices.end(), row.begin(), row.end());
-      part.Offsets.push_back(static_cast<int>(part.Indices.size()));
-    }
-  });
-  return RingNeighborhoods(ConcatenateRows(parts), omega);
+      indices.insert(indices.end(), row.begin(), row.end());
+    });
+  return RingNeighborhoods(vertexSharing, omega);
 }
 
 double BoundingBoxDiagonal(const std::vector<Vec3>& points)
