@@ -48,7 +48,7 @@ double PlaneSpread(const TriangleMesh& mesh, const std::vector<int>& labels, con
   return hi - lo;
 }
 
-// Every triangle labelled by its normal's nearest axis direction, but one in eight by a label of its own: the fit
+// Every triangle labelled by its normal's nearest axis direction, but about one in eight by a random label: the fit
 // folds around those, so that the single-vertex untangling sweeps hundreds of vertices.
 void OneThreadAndAll()
 {
