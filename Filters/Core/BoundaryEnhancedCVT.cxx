@@ -27,9 +27,16 @@ CVTResult BoundaryEnhancedCVT(const Eigen::MatrixXd& data, const CompressedRows&
   Eigen::MatrixXd distance2(n, clusters);
   Eigen::MatrixXd outside = Eigen::MatrixXd::Zero(n, clusters); // ñ_k(i)
   auto computeDistances = [&](bool withBoundary) {
+    // Column by column, in the storage order, each sum of squares taken over the coordinates in their order (as
+    // Eigen's row reduction of the difference takes it: the same bits).
     for (int k = 0; k < clusters; ++k)
     {
-      distance2.col(k) = (data.rowwise() - result.Generators.row(k)).rowwise().squaredNorm();
+      auto d2 = distance2.col(k).array();
+      d2 = (data.col(0).array() - result.Generators(k, 0)).square();
+      for (Eigen::Index j = 1; j < data.cols(); ++j)
+      {
+        d2 += (data.col(j).array() - result.Generators(k, j)).square();
+      }
     }
     if (withBoundary && parameters.Eta != 0.0)
     {
@@ -45,20 +52,58 @@ CVTResult BoundaryEnhancedCVT(const Eigen::MatrixXd& data, const CompressedRows&
       result.Labels[i] = static_cast<int>(best);
     }
   };
+  // Per row i and cluster k, how many rows of i's neighbourhood are in k. Few labels change from one iteration to
+  // the next, so the counts follow the changes (through the transposed neighbourhoods: the rows whose
+  // neighbourhood holds the changed row) instead of being taken again, and only the rows whose counts changed get
+  // their ñ_k again.
+  const CompressedRows holders = TransposedRows(neighborhoods, static_cast<int>(n));
+  std::vector<int> count(static_cast<size_t>(n) * clusters, 0);
+  std::vector<int> countedLabels; // the labels that `count` holds
+  std::vector<char> stale(n, 1);
   auto countOutside = [&]() {
-    std::vector<int> count(clusters);
+    if (countedLabels.empty())
+    {
+      for (Eigen::Index i = 0; i < n; ++i)
+      {
+        int* row = count.data() + i * clusters;
+        const int* begin = neighborhoods.RowBegin(static_cast<int>(i));
+        const int size = neighborhoods.RowSize(static_cast<int>(i));
+        for (int j = 0; j < size; ++j)
+        {
+          ++row[result.Labels[begin[j]]];
+        }
+      }
+      countedLabels = result.Labels;
+    }
+    else
+    {
+      for (int u = 0; u < static_cast<int>(n); ++u)
+      {
+        const int before = countedLabels[u], after = result.Labels[u];
+        if (before == after)
+        {
+          continue;
+        }
+        for (const int* i = holders.RowBegin(u); i != holders.RowEnd(u); ++i)
+        {
+          --count[static_cast<size_t>(*i) * clusters + before];
+          ++count[static_cast<size_t>(*i) * clusters + after];
+          stale[*i] = 1;
+        }
+        countedLabels[u] = after;
+      }
+    }
     for (Eigen::Index i = 0; i < n; ++i)
     {
-      std::fill(count.begin(), count.end(), 0);
-      const int* begin = neighborhoods.RowBegin(static_cast<int>(i));
-      const int size = neighborhoods.RowSize(static_cast<int>(i));
-      for (int j = 0; j < size; ++j)
+      if (!stale[i])
       {
-        ++count[result.Labels[begin[j]]];
+        continue;
       }
+      stale[i] = 0;
+      const int size = neighborhoods.RowSize(static_cast<int>(i));
       for (int k = 0; k < clusters; ++k)
       {
-        outside(i, k) = 1.0 - static_cast<double>(count[k]) / size;
+        outside(i, k) = 1.0 - static_cast<double>(count[i * clusters + k]) / size;
       }
     }
   };

@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <numeric>
-#include <set>
 
 namespace polycubehex
 {
@@ -50,6 +48,68 @@ CVTResult LabelByCVT(const Eigen::MatrixXd& normals, const CompressedRows& rings
   return BoundaryEnhancedCVT(normals, rings, generators, unit, progress);
 }
 
+namespace
+{
+// The charts that share a boundary with each chart, in increasing order, with the shared length: per chart c,
+// Neighbours[Offsets[c] .. Offsets[c + 1]) and Lengths alike. Each length is summed over the graph's edges in their
+// order.
+struct ChartAdjacency
+{
+  std::vector<int> Offsets, Neighbours;
+  std::vector<double> Lengths;
+  int Count(int c) const { return this->Offsets[c + 1] - this->Offsets[c]; }
+};
+
+ChartAdjacency AdjacentCharts(const WeightedGraph& triangles, const std::vector<int>& charts, int count)
+{
+  // Both directions of every boundary edge, bucketed by chart in edge order, then each bucket ordered by neighbour
+  // (stably, so that equal neighbours keep the edge order in which their lengths are summed).
+  std::vector<int> offsets(count + 1, 0);
+  for (const auto& e : triangles.Edges)
+  {
+    const int a = charts[e[0]], b = charts[e[1]];
+    if (a != b)
+    {
+      ++offsets[a + 1];
+      ++offsets[b + 1];
+    }
+  }
+  for (int c = 0; c < count; ++c)
+  {
+    offsets[c + 1] += offsets[c];
+  }
+  std::vector<std::pair<int, double>> sides(offsets[count]);
+  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+  for (size_t e = 0; e < triangles.Edges.size(); ++e)
+  {
+    const int a = charts[triangles.Edges[e][0]], b = charts[triangles.Edges[e][1]];
+    if (a != b)
+    {
+      sides[fill[a]++] = { b, triangles.EdgeWeights[e] };
+      sides[fill[b]++] = { a, triangles.EdgeWeights[e] };
+    }
+  }
+  ChartAdjacency adjacency;
+  adjacency.Offsets.push_back(0);
+  for (int c = 0; c < count; ++c)
+  {
+    const auto begin = sides.begin() + offsets[c], end = sides.begin() + offsets[c + 1];
+    std::stable_sort(begin, end, [](const auto& p, const auto& q) { return p.first < q.first; });
+    for (auto side = begin; side != end; ++side)
+    {
+      if (side == begin || side->first != (side - 1)->first)
+      {
+        adjacency.Neighbours.push_back(side->first);
+        adjacency.Lengths.push_back(0.0);
+      }
+      adjacency.Lengths.back() += side->second;
+    }
+    adjacency.Offsets.push_back(static_cast<int>(adjacency.Neighbours.size()));
+  }
+  return adjacency;
+}
+} // namespace
+
 LabelingCheck CheckLabeling(const TriangleMesh& mesh, const MeshTopology& topology, const WeightedGraph& triangles,
   const std::vector<int>& labels)
 {
@@ -60,26 +120,15 @@ LabelingCheck CheckLabeling(const TriangleMesh& mesh, const MeshTopology& topolo
   {
     chartLabel[check.Charts[t]] = labels[t];
   }
-  // Chart adjacency.
-  std::set<std::pair<int, int>> adjacent;
-  for (const auto& e : triangles.Edges)
-  {
-    const int a = check.Charts[e[0]], b = check.Charts[e[1]];
-    if (a != b)
-    {
-      adjacent.emplace(std::min(a, b), std::max(a, b));
-    }
-  }
-  std::vector<int> neighbours(check.NumberOfCharts, 0);
-  for (const auto& p : adjacent)
-  {
-    ++neighbours[p.first];
-    ++neighbours[p.second];
-    check.OppositeBoundaries += Opposite(chartLabel[p.first], chartLabel[p.second]) ? 1 : 0;
-  }
+  const ChartAdjacency adjacency = AdjacentCharts(triangles, check.Charts, check.NumberOfCharts);
   for (int c = 0; c < check.NumberOfCharts; ++c)
   {
-    check.ChartsWithFewNeighbours += neighbours[c] < 4 ? 1 : 0;
+    check.ChartsWithFewNeighbours += adjacency.Count(c) < 4 ? 1 : 0;
+    for (int s = adjacency.Offsets[c]; s < adjacency.Offsets[c + 1]; ++s)
+    {
+      const int other = adjacency.Neighbours[s];
+      check.OppositeBoundaries += other > c && Opposite(chartLabel[c], chartLabel[other]) ? 1 : 0;
+    }
   }
 
   // Corners: walk the triangles around each vertex (a closed fan on a manifold surface) and count the chart
@@ -88,12 +137,16 @@ LabelingCheck CheckLabeling(const TriangleMesh& mesh, const MeshTopology& topolo
   check.IsCorner.assign(mesh.NumberOfPoints(), 0);
   for (int v = 0; v < mesh.NumberOfPoints(); ++v)
   {
-    std::set<int> charts;
-    for (const int* t = vertexTriangles.RowBegin(v); t != vertexTriangles.RowEnd(v); ++t)
+    int charts[3];
+    int distinct = 0;
+    for (const int* t = vertexTriangles.RowBegin(v); t != vertexTriangles.RowEnd(v) && distinct < 3; ++t)
     {
-      charts.insert(check.Charts[*t]);
+      if (std::find(charts, charts + distinct, check.Charts[*t]) == charts + distinct)
+      {
+        charts[distinct++] = check.Charts[*t];
+      }
     }
-    if (charts.size() < 3)
+    if (distinct < 3)
     {
       continue;
     }
@@ -153,8 +206,20 @@ LabelingCheck CheckLabeling(const TriangleMesh& mesh, const MeshTopology& topolo
 int RepairLabeling(const MeshTopology& topology, const WeightedGraph& triangles, double minimumChartArea,
   int maxPasses, std::vector<int>& labels)
 {
+  const int nt = static_cast<int>(labels.size());
   const double total = std::accumulate(triangles.ElementWeights.begin(), triangles.ElementWeights.end(), 0.0);
   const CompressedRows& edgeNeighbours = topology.GetTriangleEdgeNeighbors();
+  // A triangle whose edge neighbours kept their labels since it was last looked at cannot turn into a spike
+  // (with three neighbours, at most one label has two votes, and it then holds that label already): only the
+  // triangles around a change are looked at again.
+  std::vector<char> unsettled(nt, 1);
+  auto changedLabel = [&](int t) {
+    unsettled[t] = 1;
+    for (const int* u = edgeNeighbours.RowBegin(t); u != edgeNeighbours.RowEnd(t); ++u)
+    {
+      unsettled[*u] = 1;
+    }
+  };
   int changedPasses = 0;
   for (int pass = 0; pass < maxPasses; ++pass)
   {
@@ -163,8 +228,13 @@ int RepairLabeling(const MeshTopology& topology, const WeightedGraph& triangles,
     for (int sweep = 0; sweep < 3; ++sweep)
     {
       bool flipped = false;
-      for (int t = 0; t < static_cast<int>(labels.size()); ++t)
+      for (int t = 0; t < nt; ++t)
       {
+        if (!unsettled[t])
+        {
+          continue;
+        }
+        unsettled[t] = 0;
         int votes[6] = { 0, 0, 0, 0, 0, 0 };
         for (const int* u = edgeNeighbours.RowBegin(t); u != edgeNeighbours.RowEnd(t); ++u)
         {
@@ -175,6 +245,8 @@ int RepairLabeling(const MeshTopology& topology, const WeightedGraph& triangles,
           if (label != labels[t] && votes[label] >= 2)
           {
             labels[t] = label;
+            changedLabel(t);
+            unsettled[t] = 0;
             flipped = true;
             break;
           }
@@ -192,31 +264,23 @@ int RepairLabeling(const MeshTopology& topology, const WeightedGraph& triangles,
     const int count = LabelComponents(triangles, labels, charts);
     std::vector<double> area(count, 0.0);
     std::vector<int> chartLabel(count);
-    for (size_t t = 0; t < labels.size(); ++t)
+    for (int t = 0; t < nt; ++t)
     {
       area[charts[t]] += triangles.ElementWeights[t];
       chartLabel[charts[t]] = labels[t];
     }
-    std::vector<std::map<int, double>> shared(count);
-    for (size_t e = 0; e < triangles.Edges.size(); ++e)
-    {
-      const int a = charts[triangles.Edges[e][0]], b = charts[triangles.Edges[e][1]];
-      if (a != b)
-      {
-        shared[a][b] += triangles.EdgeWeights[e];
-        shared[b][a] += triangles.EdgeWeights[e];
-      }
-    }
+    const ChartAdjacency adjacency = AdjacentCharts(triangles, charts, count);
     int worst = -1;
     for (int c = 0; c < count; ++c)
     {
       // Large charts are never merged away: merging lowers the neighbour counts of the charts around, and a
       // cascade of merges can swallow the whole surface. A large violator stays and is reported.
       const bool small = area[c] < LargeChartFraction * total;
-      bool bad = area[c] < minimumChartArea * total || (small && shared[c].size() < 4);
-      for (const auto& s : shared[c])
+      bool bad = area[c] < minimumChartArea * total || (small && adjacency.Count(c) < 4);
+      for (int s = adjacency.Offsets[c]; s < adjacency.Offsets[c + 1]; ++s)
       {
-        bad = bad || (small && Opposite(chartLabel[c], chartLabel[s.first]) && area[c] <= area[s.first]);
+        const int other = adjacency.Neighbours[s];
+        bad = bad || (small && Opposite(chartLabel[c], chartLabel[other]) && area[c] <= area[other]);
       }
       if (bad && (worst < 0 || area[c] < area[worst]))
       {
@@ -227,16 +291,16 @@ int RepairLabeling(const MeshTopology& topology, const WeightedGraph& triangles,
     {
       int target = -1;
       double longest = -1.0;
-      for (const auto& s : shared[worst])
+      for (int s = adjacency.Offsets[worst]; s < adjacency.Offsets[worst + 1]; ++s)
       {
-        const int candidate = chartLabel[s.first];
+        const int candidate = chartLabel[adjacency.Neighbours[s]];
         bool opposes = false;
-        for (const auto& r : shared[worst])
+        for (int r = adjacency.Offsets[worst]; r < adjacency.Offsets[worst + 1]; ++r)
         {
-          opposes = opposes || Opposite(candidate, chartLabel[r.first]);
+          opposes = opposes || Opposite(candidate, chartLabel[adjacency.Neighbours[r]]);
         }
         // Prefer labels that oppose no other neighbour; fall back to the longest boundary.
-        const double score = s.second + (opposes ? 0.0 : total);
+        const double score = adjacency.Lengths[s] + (opposes ? 0.0 : total);
         if (candidate != chartLabel[worst] && score > longest)
         {
           longest = score;
@@ -245,11 +309,12 @@ int RepairLabeling(const MeshTopology& topology, const WeightedGraph& triangles,
       }
       if (target >= 0)
       {
-        for (size_t t = 0; t < labels.size(); ++t)
+        for (int t = 0; t < nt; ++t)
         {
           if (charts[t] == worst)
           {
             labels[t] = target;
+            changedLabel(t);
           }
         }
         changed = true;

@@ -12,16 +12,20 @@ namespace polycubehex
 
 namespace
 {
-// Renumbers arbitrary ids to 0.. in the order of first appearance.
-int Renumber(std::vector<int>& ids)
+// Renumbers ids in [0, bound) to 0.. in the order of first appearance.
+int Renumber(std::vector<int>& ids, int bound)
 {
-  std::map<int, int> number;
+  std::vector<int> number(bound, -1);
+  int count = 0;
   for (int& id : ids)
   {
-    auto inserted = number.emplace(id, static_cast<int>(number.size()));
-    id = inserted.first->second;
+    if (number[id] < 0)
+    {
+      number[id] = count++;
+    }
+    id = number[id];
   }
-  return static_cast<int>(number.size());
+  return count;
 }
 
 // The sets of `sets` as component numbers, numbered by smallest element. @return the number of components.
@@ -32,7 +36,7 @@ int NumberedComponents(UnionFind& sets, int n, std::vector<int>& components)
   {
     components[i] = sets.Find(i);
   }
-  return Renumber(components);
+  return Renumber(components, n);
 }
 } // namespace
 
@@ -167,7 +171,7 @@ std::vector<int> MakeSegmentsConnected(
       s = s == smallest ? target : s;
     }
     // Merging may join the target with nothing new; renumbering keeps ids dense and ordered.
-    count = Renumber(segment);
+    count = Renumber(segment, count);
   }
   // Merged pieces of one label stay one segment only if connected: recompute components.
   std::vector<int> result;

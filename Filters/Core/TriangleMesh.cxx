@@ -53,6 +53,30 @@ CompressedRows CompressedRowsFromPairs(int numberOfRows, const std::vector<std::
   return rows;
 }
 
+CompressedRows TransposedRows(const CompressedRows& rows, int numberOfColumns)
+{
+  CompressedRows transposed;
+  transposed.Offsets.assign(numberOfColumns + 1, 0);
+  for (int c : rows.Indices)
+  {
+    ++transposed.Offsets[c + 1];
+  }
+  for (int c = 0; c < numberOfColumns; ++c)
+  {
+    transposed.Offsets[c + 1] += transposed.Offsets[c];
+  }
+  transposed.Indices.resize(rows.Indices.size());
+  std::vector<int> fill(transposed.Offsets.begin(), transposed.Offsets.end() - 1);
+  for (int r = 0; r < rows.NumberOfRows(); ++r)
+  {
+    for (const int* c = rows.RowBegin(r); c != rows.RowEnd(r); ++c)
+    {
+      transposed.Indices[fill[*c]++] = r;
+    }
+  }
+  return transposed;
+}
+
 MeshTopology::MeshTopology(const TriangleMesh& mesh)
   : NumPoints(mesh.NumberOfPoints())
 {

@@ -49,6 +49,10 @@ struct CompressedRows
 /// `unique`).
 CompressedRows CompressedRowsFromPairs(int numberOfRows, const std::vector<std::pair<int, int>>& pairs, bool unique);
 
+/// The transpose of `rows`, whose indices are in [0, numberOfColumns): row c holds every r whose row holds c, in
+/// increasing order, as often as r's row holds c.
+CompressedRows TransposedRows(const CompressedRows& rows, int numberOfColumns);
+
 /**
  * Edges and incidences of a triangle mesh. Edge e joins EdgeVertices[e][0] < EdgeVertices[e][1];
  * triangle t's edge k is opposite to its vertex k, i.e. it joins vertices (k+1)%3 and (k+2)%3.

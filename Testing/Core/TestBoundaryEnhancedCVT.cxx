@@ -7,6 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <iostream>
+#include <limits>
 #include <random>
 #include <set>
 
@@ -261,6 +264,177 @@ void TestConnectivity()
   const std::vector<int> bands = MakeSegmentsConnected(graph, labels, 0.01);
   CHECK_EQUAL(*std::max_element(bands.begin(), bands.end()), 3);
 }
+
+// The CVT as written before its counts were kept up to date and its distances taken column by column: a full
+// recount of every neighbourhood and Eigen's row reductions in each iteration.
+CVTResult PlainCVT(const Eigen::MatrixXd& data, const CompressedRows& neighborhoods,
+  const Eigen::MatrixXd& initialGenerators, const CVTParameters& parameters)
+{
+  const Eigen::Index n = data.rows();
+  const int clusters = static_cast<int>(initialGenerators.rows());
+  CVTResult result;
+  result.Generators = initialGenerators;
+  result.Labels.assign(n, 0);
+  const double spread = (data.rowwise() - data.colwise().mean()).squaredNorm() / std::max<Eigen::Index>(n, 1);
+  const double floor = 1e-12 * std::max(spread, 1e-300);
+  Eigen::MatrixXd distance2(n, clusters);
+  Eigen::MatrixXd outside = Eigen::MatrixXd::Zero(n, clusters);
+  auto computeDistances = [&](bool withBoundary) {
+    for (int k = 0; k < clusters; ++k)
+    {
+      distance2.col(k) = (data.rowwise() - result.Generators.row(k)).rowwise().squaredNorm();
+    }
+    if (withBoundary && parameters.Eta != 0.0)
+    {
+      distance2 += parameters.Eta * outside;
+    }
+    distance2 = distance2.cwiseMax(floor);
+  };
+  auto assign = [&]() {
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      Eigen::Index best;
+      distance2.row(i).minCoeff(&best);
+      result.Labels[i] = static_cast<int>(best);
+    }
+  };
+  auto countOutside = [&]() {
+    std::vector<int> count(clusters);
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      std::fill(count.begin(), count.end(), 0);
+      const int* begin = neighborhoods.RowBegin(static_cast<int>(i));
+      const int size = neighborhoods.RowSize(static_cast<int>(i));
+      for (int j = 0; j < size; ++j)
+      {
+        ++count[result.Labels[begin[j]]];
+      }
+      for (int k = 0; k < clusters; ++k)
+      {
+        outside(i, k) = 1.0 - static_cast<double>(count[k]) / size;
+      }
+    }
+  };
+  computeDistances(false);
+  assign();
+  double previous = std::numeric_limits<double>::infinity();
+  for (int iteration = 1; iteration <= parameters.MaxIterations; ++iteration)
+  {
+    countOutside();
+    computeDistances(true);
+    assign();
+    const Eigen::VectorXd inverseSum = distance2.cwiseInverse().rowwise().sum();
+    const double energy = (clusters / inverseSum.array()).sum();
+    result.Energy.push_back(energy);
+    result.Iterations = iteration;
+    const Eigen::MatrixXd membership =
+      (distance2.array().colwise() * inverseSum.array()).square().inverse().matrix();
+    for (int k = 0; k < clusters; ++k)
+    {
+      const double weight = membership.col(k).sum();
+      if (weight > 0.0)
+      {
+        result.Generators.row(k) = membership.col(k).transpose() * data / weight;
+      }
+      if (parameters.UnitGenerators)
+      {
+        const double norm = result.Generators.row(k).norm();
+        if (norm > 0.0)
+        {
+          result.Generators.row(k) /= norm;
+        }
+      }
+    }
+    const double change = std::isfinite(previous) ? std::fabs(previous - energy) / previous : 1.0;
+    if (change < parameters.Tolerance)
+    {
+      result.Converged = true;
+      break;
+    }
+    previous = energy;
+  }
+  return result;
+}
+
+bool SameBits(const CVTResult& a, const CVTResult& b)
+{
+  auto same = [](const double* x, const double* y, size_t n) { return n == 0 || std::memcmp(x, y, n * sizeof(double)) == 0; };
+  return a.Labels == b.Labels && a.Iterations == b.Iterations && a.Converged == b.Converged &&
+    a.Energy.size() == b.Energy.size() && same(a.Energy.data(), b.Energy.data(), a.Energy.size()) &&
+    a.Generators.rows() == b.Generators.rows() && a.Generators.cols() == b.Generators.cols() &&
+    same(a.Generators.data(), b.Generators.data(), static_cast<size_t>(a.Generators.size()));
+}
+
+// The same labels, generators and energies, bit for bit, as the plain iteration: on noisy unit normals of a sphere
+// with 2-ring triangle neighbourhoods and six unit generators (the polycube labeling), and on a 4-dimensional
+// embedding of a torus's vertices with five generators (the SLO segmentation's use), an odd number of rows each.
+void TestAgainstPlainIterations()
+{
+  const TriangleMesh sphere = testmeshes::Icosphere(3);
+  const MeshTopology sphereTopology(sphere);
+  const CompressedRows triangleRings = sphereTopology.TriangleRings(2);
+  Gaussian g(5);
+  Eigen::MatrixXd normals(sphere.NumberOfTriangles() - 1, 3);
+  for (Eigen::Index t = 0; t < normals.rows(); ++t)
+  {
+    const Triangle& tri = sphere.Triangles[t];
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (int v : tri)
+    {
+      centre += Eigen::Vector3d(sphere.Points[v].data());
+    }
+    const Eigen::Vector3d noisy = centre.normalized() + 0.2 * Eigen::Vector3d(g(), g(), g());
+    normals.row(t) = noisy.normalized().transpose();
+  }
+  // The last triangle is left out (an odd count), so its rows are dropped from the neighbourhoods too.
+  CompressedRows rings;
+  for (int t = 0; t < normals.rows(); ++t)
+  {
+    for (const int* u = triangleRings.RowBegin(t); u != triangleRings.RowEnd(t); ++u)
+    {
+      if (*u < normals.rows())
+      {
+        rings.Indices.push_back(*u);
+      }
+    }
+    rings.Offsets.push_back(static_cast<int>(rings.Indices.size()));
+  }
+  Eigen::MatrixXd axes(6, 3);
+  axes << 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1;
+  CVTParameters labeling;
+  labeling.Eta = 0.4;
+  labeling.UnitGenerators = true;
+  const CVTResult a = BoundaryEnhancedCVT(normals, rings, axes, labeling);
+  const CVTResult b = PlainCVT(normals, rings, axes, labeling);
+  std::cout << "sphere normals: " << a.Iterations << " iterations, " << a.Energy.size() << " energies\n";
+  CHECK(a.Iterations > 3);
+  CHECK(SameBits(a, b));
+
+  const int n = 31, m = 21; // 651 vertices
+  const TriangleMesh torus = testmeshes::RegularTorus(n, m);
+  const CompressedRows vertexRings = MeshTopology(torus).VertexRings(2);
+  Eigen::MatrixXd embedding(n * m, 4);
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      const double u = 2.0 * std::acos(-1.0) * i / n, v = 2.0 * std::acos(-1.0) * j / m;
+      embedding.row(i * m + j) << std::cos(u) + 0.1 * g(), std::sin(u) + 0.1 * g(), 0.3 * std::cos(v), 0.3 * std::sin(v);
+    }
+  }
+  Eigen::MatrixXd seeds(5, 4);
+  for (int k = 0; k < 5; ++k)
+  {
+    seeds.row(k) = embedding.row(k * 130);
+  }
+  CVTParameters segmentation;
+  segmentation.Eta = 0.5;
+  const CVTResult c = BoundaryEnhancedCVT(embedding, vertexRings, seeds, segmentation);
+  const CVTResult d = PlainCVT(embedding, vertexRings, seeds, segmentation);
+  std::cout << "torus embedding: " << c.Iterations << " iterations\n";
+  CHECK(c.Iterations > 3);
+  CHECK(SameBits(c, d));
+}
 } // namespace
 
 int main()
@@ -271,5 +445,6 @@ int main()
   TestBoundaryTermRemovesSpeckles();
   TestPAMFindsTheOptimum();
   TestConnectivity();
+  TestAgainstPlainIterations();
   return testharness::Finish("TestBoundaryEnhancedCVT");
 }

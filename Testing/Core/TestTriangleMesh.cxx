@@ -191,6 +191,16 @@ void TestAgainstPlainVersions()
     CHECK_EQUAL(rows.NumberOfRows(), 600);
     CHECK(back == sorted);
   }
+  // The transpose keeps repeated entries: the rows of the swapped pairs.
+  std::vector<std::pair<int, int>> swapped;
+  for (const auto& p : pairs)
+  {
+    swapped.emplace_back(p.second, p.first);
+  }
+  const CompressedRows transposed = TransposedRows(CompressedRowsFromPairs(600, pairs, false), 40);
+  const CompressedRows expected = CompressedRowsFromPairs(40, swapped, false);
+  CHECK(transposed.Offsets == expected.Offsets);
+  CHECK(transposed.Indices == expected.Indices);
 }
 
 void TestBoundingBoxAndArea()
