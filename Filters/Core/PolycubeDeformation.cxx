@@ -363,6 +363,8 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
     }
     // Outside the interior being relaxed, `relaxed` equals the fit's coordinates.
     std::vector<Vec3> relaxed = result.Coordinates;
+    // The triangles around a chart's interior vertices are that chart's, so each chart marks its own.
+    std::vector<char> seen(mesh.NumberOfTriangles(), 0);
     ParallelFor(charts, [&](int c) {
       if (interior[c].empty())
       {
@@ -371,10 +373,15 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
       std::vector<int> around; // the triangles whose flips the relaxation of this chart can change
       for (int v : interior[c])
       {
-        around.insert(around.end(), vertexTriangles.RowBegin(v), vertexTriangles.RowEnd(v));
+        for (const int* t = vertexTriangles.RowBegin(v); t != vertexTriangles.RowEnd(v); ++t)
+        {
+          if (!seen[*t])
+          {
+            seen[*t] = 1;
+            around.push_back(*t);
+          }
+        }
       }
-      std::sort(around.begin(), around.end());
-      around.erase(std::unique(around.begin(), around.end()), around.end());
       auto flips = [&](const std::vector<Vec3>& x) {
         int n = 0;
         for (int t : around)

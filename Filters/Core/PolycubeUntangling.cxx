@@ -419,11 +419,20 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
     isFlipped[t] = flipped(t) ? 1 : 0;
   }
 
-  // The flipped triangles, counted, and the vertices of their stars and their neighbours, to move next.
+  // The flipped triangles, counted, and the vertices of their stars and their neighbours, to move next (each once,
+  // in increasing order).
   std::vector<int> active;
+  std::vector<char> listed(mesh.NumberOfPoints(), 0);
   auto scan = [&]() {
     active.clear();
     int count = 0;
+    auto list = [&](int v) {
+      if (!listed[v])
+      {
+        listed[v] = 1;
+        active.push_back(v);
+      }
+    };
     for (int t = 0; t < nt; ++t)
     {
       if (isFlipped[t])
@@ -431,11 +440,16 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
         ++count;
         for (int v : mesh.Triangles[t])
         {
-          active.push_back(v);
-          active.insert(active.end(), neighbours.RowBegin(v), neighbours.RowEnd(v));
+          list(v);
+          std::for_each(neighbours.RowBegin(v), neighbours.RowEnd(v), list);
         }
       }
     }
+    for (int v : active)
+    {
+      listed[v] = 0;
+    }
+    std::sort(active.begin(), active.end());
     return count;
   };
   int remaining = scan();
@@ -557,8 +571,6 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
   std::vector<char> isActive(mesh.NumberOfPoints(), 0);
   for (int sweep = 0; sweep < maxSweeps && remaining > 0; ++sweep)
   {
-    std::sort(active.begin(), active.end());
-    active.erase(std::unique(active.begin(), active.end()), active.end());
     // A move reads nothing that the move of an active vertex which is not its neighbour writes: the classes of
     // active vertices linked through neighbours are swept in parallel, each in the increasing order of one sweep
     // over all (a small sweep stays one class, not worth the threads).
