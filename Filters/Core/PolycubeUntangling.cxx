@@ -16,24 +16,6 @@ namespace polycubehex
 
 namespace
 {
-// One constraint of the star's linear program in the unknowns z = (free coordinates, r):
-// Coefficients · free + Height · r >= Bound (Height = -1 for a triangle's distance, 0 for the box).
-struct Constraint
-{
-  double Coefficients[2] = { 0.0, 0.0 };
-  double Height = 0.0;
-  double Bound = 0.0;
-  double Value(const double* free, double r, int m) const
-  {
-    double value = this->Height * r;
-    for (int j = 0; j < m; ++j)
-    {
-      value += this->Coefficients[j] * free[j];
-    }
-    return value - this->Bound;
-  }
-};
-
 constexpr int PatchRounds = 2;
 constexpr int PatchRings = 5;
 constexpr int EpsilonStages = 50;
@@ -45,66 +27,68 @@ constexpr int PatchIterations = 30;
 // starting a thread.
 constexpr size_t MinimumParallelSweep = 256;
 
-// Exact optimum of max r subject to the constraints, by enumerating the vertices of the feasible set (every
-// choice of m + 1 tight constraints). A star has about a dozen triangles, so that is at most a few hundred
-// small solves. Returns -infinity when no vertex is feasible.
-double ChebyshevCentre(const std::vector<Constraint>& constraints, int m, double tolerance, double* best)
+// The triples i < j < k of n constraints in the enumeration's order, for every n up to MaxTabulatedConstraints.
+constexpr int MaxTabulatedConstraints = 32;
+struct TripleTable
 {
-  const int n = static_cast<int>(constraints.size());
-  double bestR = -std::numeric_limits<double>::infinity();
-  auto consider = [&](const double* z) {
-    const double r = z[m];
-    if (!(r > bestR))
+  std::vector<int> I, J, K;
+};
+const TripleTable& Triples(int n)
+{
+  static const std::vector<TripleTable> tables = [] {
+    std::vector<TripleTable> all(MaxTabulatedConstraints + 1);
+    for (int size = 3; size <= MaxTabulatedConstraints; ++size)
     {
-      return;
-    }
-    for (const Constraint& c : constraints)
-    {
-      if (c.Value(z, r, m) < -tolerance)
+      for (int i = 0; i < size; ++i)
       {
-        return;
-      }
-    }
-    bestR = r;
-    for (int j = 0; j < m; ++j)
-    {
-      best[j] = z[j];
-    }
-  };
-  // Fixed-size Cramer solves: this is the untangler's inner loop.
-  for (int i = 0; i < n; ++i)
-  {
-    const Constraint& a = constraints[i];
-    for (int j = i + 1; j < n; ++j)
-    {
-      const Constraint& b = constraints[j];
-      if (m == 1)
-      {
-        const double det = a.Coefficients[0] * b.Height - a.Height * b.Coefficients[0];
-        if (std::abs(det) > 1e-12)
+        for (int j = i + 1; j < size; ++j)
         {
-          const double z[2] = { (a.Bound * b.Height - a.Height * b.Bound) / det,
-            (a.Coefficients[0] * b.Bound - a.Bound * b.Coefficients[0]) / det };
-          consider(z);
-        }
-        continue;
-      }
-      for (int k = j + 1; k < n; ++k)
-      {
-        const Constraint& c = constraints[k];
-        const Eigen::Matrix3d matrix{ { a.Coefficients[0], a.Coefficients[1], a.Height },
-          { b.Coefficients[0], b.Coefficients[1], b.Height }, { c.Coefficients[0], c.Coefficients[1], c.Height } };
-        const double det = matrix.determinant();
-        if (std::abs(det) > 1e-12)
-        {
-          const Eigen::Vector3d z = matrix.inverse() * Eigen::Vector3d(a.Bound, b.Bound, c.Bound);
-          consider(z.data());
+          for (int k = j + 1; k < size; ++k)
+          {
+            all[size].I.push_back(i);
+            all[size].J.push_back(j);
+            all[size].K.push_back(k);
+          }
         }
       }
     }
-  }
-  return bestR;
+    return all;
+  }();
+  return tables[n];
 }
+
+// Per triple q of constraints (rows a, b, c of the 3 × 3 system in the unknowns (x, y, r)), its determinant and the
+// solution z, written out as Eigen 3.4 evaluates Matrix3d::determinant() and inverse() * b (the cofactor formulas
+// and the order of every sum), so that it gives their bits; structure of arrays, vectorized, with clones for AVX-512
+// and AVX2 (compiled without fused multiply-adds, CMakeLists.txt).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+void TripleVertices(const double* __restrict c0s, const double* __restrict c1s, const double* __restrict heights,
+  const double* __restrict bounds, const int* __restrict is, const int* __restrict js, const int* __restrict ks,
+  int count, double* __restrict determinants, double* __restrict xs, double* __restrict ys, double* __restrict rs)
+{
+  for (int q = 0; q < count; ++q)
+  {
+    const int i = is[q], j = js[q], k = ks[q];
+    const double a0 = c0s[i], a1 = c1s[i], ah = heights[i], ab = bounds[i];
+    const double b0 = c0s[j], b1 = c1s[j], bh = heights[j], bb = bounds[j];
+    const double c0 = c0s[k], c1 = c1s[k], ch = heights[k], cb = bounds[k];
+    determinants[q] = (a0 * (b1 * ch - bh * c1) - a1 * (b0 * ch - bh * c0)) + ah * (b0 * c1 - b1 * c0);
+    const double cofactor00 = b1 * ch - bh * c1, cofactor10 = c1 * ah - ch * a1, cofactor20 = a1 * bh - ah * b1;
+    const double inverseDeterminant = 1.0 / ((cofactor00 * a0 + cofactor10 * b0) + cofactor20 * c0);
+    const double i00 = cofactor00 * inverseDeterminant, i01 = cofactor10 * inverseDeterminant,
+                 i02 = cofactor20 * inverseDeterminant;
+    const double i10 = (bh * c0 - b0 * ch) * inverseDeterminant, i11 = (ch * a0 - c0 * ah) * inverseDeterminant,
+                 i12 = (ah * b0 - a0 * bh) * inverseDeterminant;
+    const double i20 = (b0 * c1 - b1 * c0) * inverseDeterminant, i21 = (c0 * a1 - c1 * a0) * inverseDeterminant,
+                 i22 = (a0 * b1 - a1 * b0) * inverseDeterminant;
+    xs[q] = (i00 * ab + i01 * bb) + i02 * cb;
+    ys[q] = (i10 * ab + i11 * bb) + i12 * cb;
+    rs[q] = i20 * ab + (i21 * bb + i22 * cb);
+  }
+}
+
 
 // The per-triangle part of PatchProblem::Energy over triangles [begin, end) of the arrays (structure of arrays,
 // so that the compiler vectorizes it): each triangle's energy term and determinant, and with `gradient` its
@@ -367,6 +351,118 @@ struct PatchProblem
 
 } // namespace
 
+double detail::ChebyshevCentre(const std::vector<StarConstraint>& constraints, int m, double tolerance, double* best,
+  std::vector<double>& scratch, bool vectorized)
+{
+  const int n = static_cast<int>(constraints.size());
+  if (vectorized && m == 2 && n <= MaxTabulatedConstraints)
+  {
+    // The same vertices in the same order, all solved at once (TripleVertices), then scanned as below. About 60%
+    // of them still reach the feasibility test, so the constraint that failed last is tried first.
+    const TripleTable& triples = Triples(n);
+    const int count = static_cast<int>(triples.I.size());
+    scratch.resize(4 * static_cast<size_t>(count + n));
+    double* c0s = scratch.data();
+    double* c1s = c0s + n;
+    double* heights = c1s + n;
+    double* bounds = heights + n;
+    double* determinants = bounds + n;
+    double* xs = determinants + count;
+    double* ys = xs + count;
+    double* rs = ys + count;
+    for (int i = 0; i < n; ++i)
+    {
+      c0s[i] = constraints[i].Coefficients[0];
+      c1s[i] = constraints[i].Coefficients[1];
+      heights[i] = constraints[i].Height;
+      bounds[i] = constraints[i].Bound;
+    }
+    TripleVertices(c0s, c1s, heights, bounds, triples.I.data(), triples.J.data(), triples.K.data(), count,
+      determinants, xs, ys, rs);
+    double bestR = -std::numeric_limits<double>::infinity();
+    int lastViolated = 0;
+    for (int q = 0; q < count; ++q)
+    {
+      const double r = rs[q];
+      if (!(std::abs(determinants[q]) > 1e-12) || !(r > bestR))
+      {
+        continue;
+      }
+      const double z[2] = { xs[q], ys[q] };
+      auto violated = [&](int c) { return constraints[c].Value(z, r, m) < -tolerance; };
+      bool feasible = !violated(lastViolated);
+      for (int c = 0; c < n && feasible; ++c)
+      {
+        if (violated(c))
+        {
+          lastViolated = c;
+          feasible = false;
+        }
+      }
+      if (feasible)
+      {
+        bestR = r;
+        best[0] = z[0];
+        best[1] = z[1];
+      }
+    }
+    return bestR;
+  }
+  double bestR = -std::numeric_limits<double>::infinity();
+  auto consider = [&](const double* z) {
+    const double r = z[m];
+    if (!(r > bestR))
+    {
+      return;
+    }
+    for (const StarConstraint& c : constraints)
+    {
+      if (c.Value(z, r, m) < -tolerance)
+      {
+        return;
+      }
+    }
+    bestR = r;
+    for (int j = 0; j < m; ++j)
+    {
+      best[j] = z[j];
+    }
+  };
+  // Fixed-size Cramer solves: this is the untangler's inner loop.
+  for (int i = 0; i < n; ++i)
+  {
+    const StarConstraint& a = constraints[i];
+    for (int j = i + 1; j < n; ++j)
+    {
+      const StarConstraint& b = constraints[j];
+      if (m == 1)
+      {
+        const double det = a.Coefficients[0] * b.Height - a.Height * b.Coefficients[0];
+        if (std::abs(det) > 1e-12)
+        {
+          const double z[2] = { (a.Bound * b.Height - a.Height * b.Bound) / det,
+            (a.Coefficients[0] * b.Bound - a.Bound * b.Coefficients[0]) / det };
+          consider(z);
+        }
+        continue;
+      }
+      for (int k = j + 1; k < n; ++k)
+      {
+        const StarConstraint& c = constraints[k];
+        const Eigen::Matrix3d matrix{ { a.Coefficients[0], a.Coefficients[1], a.Height },
+          { b.Coefficients[0], b.Coefficients[1], b.Height }, { c.Coefficients[0], c.Coefficients[1], c.Height } };
+        const double det = matrix.determinant();
+        if (std::abs(det) > 1e-12)
+        {
+          const Eigen::Vector3d z = matrix.inverse() * Eigen::Vector3d(a.Bound, b.Bound, c.Bound);
+          consider(z.data());
+        }
+      }
+    }
+  }
+  return bestR;
+}
+
 double SignedPolycubeArea(const TriangleMesh& mesh, const std::vector<int>& labels, const std::vector<Vec3>& x, int t)
 {
   const Triangle& tri = mesh.Triangles[t];
@@ -455,7 +551,8 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
   int remaining = scan();
   // One vertex's move, when it unfolds: it reads the positions of the vertex and its neighbours and the flags of its
   // star, and writes the vertex's position and its star's flags.
-  auto move = [&](int v, std::vector<Constraint>& constraints, std::vector<char>& starFlipped) {
+  auto move = [&](int v, std::vector<detail::StarConstraint>& constraints, std::vector<char>& starFlipped,
+                  std::vector<double>& scratch) {
     int free[2];
     int m = 0;
     for (int d = 0; d < 3; ++d)
@@ -501,7 +598,7 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
       double coefficient[3] = { 0.0, 0.0, 0.0 };
       coefficient[d1] = -s * e2 / length;
       coefficient[d2] = s * e1 / length;
-      Constraint c;
+      detail::StarConstraint c;
       c.Height = -1.0;
       c.Bound = -s * (a[d1] * b[d2] - a[d2] * b[d1]) / length;
       for (int axis = 0; axis < 3; ++axis)
@@ -530,7 +627,7 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
         lo = std::min(lo, x[*w][free[j]]);
         hi = std::max(hi, x[*w][free[j]]);
       }
-      Constraint low, high;
+      detail::StarConstraint low, high;
       low.Coefficients[j] = 1.0;
       low.Bound = lo;
       high.Coefficients[j] = -1.0;
@@ -539,7 +636,7 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
       constraints.push_back(high);
     }
     double centre[2];
-    const double r = ChebyshevCentre(constraints, m, tolerance, centre);
+    const double r = detail::ChebyshevCentre(constraints, m, tolerance, centre, scratch);
     if (!(r > worstBefore + tolerance))
     {
       return false;
@@ -614,11 +711,12 @@ int UntanglePolycube(const TriangleMesh& mesh, const MeshTopology& topology, con
     }
     std::vector<char> movedIn(classes.size(), 0);
     ParallelFor(static_cast<int>(classes.size()), [&](int c) {
-      std::vector<Constraint> constraints;
+      std::vector<detail::StarConstraint> constraints;
       std::vector<char> starFlipped;
+      std::vector<double> scratch;
       for (int v : classes[c])
       {
-        movedIn[c] = move(v, constraints, starFlipped) || movedIn[c];
+        movedIn[c] = move(v, constraints, starFlipped, scratch) || movedIn[c];
       }
     });
     const bool moved = std::find(movedIn.begin(), movedIn.end(), 1) != movedIn.end();

@@ -63,6 +63,38 @@ struct PatchLayoutCache
 int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, const std::vector<int>& labels,
   double flipThreshold, std::vector<Vec3>& coordinates, PatchLayoutCache* cache = nullptr);
 
+namespace detail
+{
+/// One constraint of a star's linear program in the unknowns z = (the m free coordinates, r):
+/// Coefficients · free + Height · r >= Bound (Height = -1 for a triangle's distance, 0 for the bounding box).
+struct StarConstraint
+{
+  double Coefficients[2] = { 0.0, 0.0 };
+  double Height = 0.0;
+  double Bound = 0.0;
+  double Value(const double* free, double r, int m) const
+  {
+    double value = this->Height * r;
+    for (int j = 0; j < m; ++j)
+    {
+      value += this->Coefficients[j] * free[j];
+    }
+    return value - this->Bound;
+  }
+};
+
+/**
+ * The star's Chebyshev centre: max r subject to the constraints (each within `tolerance`), found by enumerating
+ * the vertices of the arrangement (every choice of m + 1 tight constraints) in the order i < j (< k); ties go to
+ * the first. Its free coordinates are written to `best`. With `vectorized`, a program with m = 2 and at most 32
+ * constraints has all its vertices solved at once by a vectorized kernel, with the same bits as the vertex-by-vertex
+ * solves (Eigen's 3 × 3 inverse), which the other programs use.
+ * @return r, or -infinity when no vertex is feasible.
+ */
+double ChebyshevCentre(const std::vector<StarConstraint>& constraints, int m, double tolerance, double* best,
+  std::vector<double>& scratch, bool vectorized = true);
+} // namespace detail
+
 } // namespace polycubehex
 
 #endif

@@ -2,12 +2,16 @@
 // inside a chart (two free axes) and on a polycube edge (one), and a corner (no free axis) never moves. The
 // patch layouts unfold two folds far apart as two patches, in the chart's plane, the same with or without a
 // cache, and a second call reuses the cached layouts. ParallelFor runs every task once and passes exceptions on;
-// ParallelChains runs each chain's steps in order.
+// ParallelChains runs each chain's steps in order. The stars' Chebyshev centres come out the same, bit for bit, from
+// the vectorized enumeration and from the vertex-by-vertex one, ties included.
 #include "Parallel.h"
 #include "PolycubeUntangling.h"
 #include "TestHarness.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -163,8 +167,60 @@ void TestParallelChains()
   CHECK(thrown);
 }
 
+
+// Star programs like the untangling's (unit in-plane normals, r's coefficient -1, the neighbours' box), some with
+// repeated and parallel constraints so that vertices tie, solved by both enumerations.
+void TestChebyshevCentres()
+{
+  std::mt19937 random(17);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  int solved = 0, same = 0;
+  for (int program = 0; program < 20000; ++program)
+  {
+    const int triangles = 3 + program % 26; // with the box: 7 to 32 constraints
+    std::vector<detail::StarConstraint> constraints;
+    for (int t = 0; t < triangles; ++t)
+    {
+      detail::StarConstraint c;
+      if (t > 0 && program % 5 == 0 && t % 3 == 0)
+      {
+        c = constraints[t - 1]; // a repeated edge
+        c.Bound = program % 10 == 0 ? c.Bound : c.Bound + 0.1; // or a parallel one
+      }
+      else
+      {
+        const double angle = 3.14159265358979 * uniform(random);
+        c.Coefficients[0] = std::cos(angle);
+        c.Coefficients[1] = std::sin(angle);
+        c.Height = -1.0;
+        c.Bound = 0.3 * uniform(random) - 0.4;
+      }
+      constraints.push_back(c);
+    }
+    for (int j = 0; j < 2; ++j)
+    {
+      detail::StarConstraint low, high;
+      low.Coefficients[j] = 1.0;
+      low.Bound = -1.0;
+      high.Coefficients[j] = -1.0;
+      high.Bound = -1.0;
+      constraints.push_back(low);
+      constraints.push_back(high);
+    }
+    std::vector<double> scratch;
+    double fast[2] = { 0.0, 0.0 }, plain[2] = { 0.0, 0.0 };
+    const double a = detail::ChebyshevCentre(constraints, 2, 1e-12, fast, scratch, true);
+    const double b = detail::ChebyshevCentre(constraints, 2, 1e-12, plain, scratch, false);
+    solved += std::isfinite(a) ? 1 : 0;
+    same += std::memcmp(&a, &b, sizeof a) == 0 && std::memcmp(fast, plain, sizeof fast) == 0 ? 1 : 0;
+  }
+  CHECK(solved > 15000);
+  CHECK_EQUAL(same, 20000);
+}
+
 int main()
 {
+  TestChebyshevCentres();
   TestPatches();
   TestParallelFor();
   TestParallelChains();
