@@ -236,29 +236,65 @@ CompressedRows MeshTopology::VertexRings(int omega) const
 
 CompressedRows MeshTopology::TriangleRings(int omega) const
 {
-  // Triangles sharing at least one vertex, each row sorted: the triangles around the three corners, merged.
-  const CompressedRows vertexSharing =
-    RowsInBlocks(this->NumberOfTriangles(), std::vector<int>(), [&](int t, std::vector<int>& row, std::vector<int>& indices) {
-      row.clear();
-      // Its corners: the ends of one of its edges and the end of a second edge that is not on the first.
-      const std::array<int, 2>& a = this->EdgeVertices[this->TriangleEdgeIds[t][0]];
-      const std::array<int, 2>& b = this->EdgeVertices[this->TriangleEdgeIds[t][1]];
-      const int third = b[0] != a[0] && b[0] != a[1] ? b[0] : b[1];
-      for (int v : { a[0], a[1], third })
+  // Triangle u is k vertex-sharing steps from t exactly when the nearest of their corners are k − 1 edges apart (a
+  // step crosses a triangle, whose corners are joined by edges): a breadth-first search over the vertices from t's
+  // corners, ω − 1 edges deep, puts each triangle around a vertex of depth j at ring j + 1 or nearer.
+  const int nt = this->NumberOfTriangles();
+  struct Scratch
+  {
+    std::vector<int> VertexStamp, TriangleStamp, Frontier, Next, Ring;
+  };
+  Scratch initial;
+  initial.VertexStamp.assign(this->NumPoints, -1);
+  initial.TriangleStamp.assign(nt, -1);
+  return RowsInBlocks(nt, initial, [&](int t, Scratch& scratch, std::vector<int>& indices) {
+    // Its corners: the ends of one of its edges and the end of a second edge that is not on the first.
+    const std::array<int, 2>& a = this->EdgeVertices[this->TriangleEdgeIds[t][0]];
+    const std::array<int, 2>& b = this->EdgeVertices[this->TriangleEdgeIds[t][1]];
+    const int third = b[0] != a[0] && b[0] != a[1] ? b[0] : b[1];
+    scratch.Frontier.clear();
+    for (int v : { a[0], a[1], third })
+    {
+      scratch.VertexStamp[v] = t;
+      scratch.Frontier.push_back(v);
+    }
+    scratch.TriangleStamp[t] = t;
+    indices.push_back(t);
+    for (int ring = 1; ring <= omega && !scratch.Frontier.empty(); ++ring)
+    {
+      scratch.Ring.clear();
+      for (int v : scratch.Frontier)
       {
         for (const int* u = this->VertexTriangles.RowBegin(v); u != this->VertexTriangles.RowEnd(v); ++u)
         {
-          if (*u != t)
+          if (scratch.TriangleStamp[*u] != t)
           {
-            row.push_back(*u);
+            scratch.TriangleStamp[*u] = t;
+            scratch.Ring.push_back(*u);
           }
         }
       }
-      std::sort(row.begin(), row.end());
-      row.erase(std::unique(row.begin(), row.end()), row.end());
-      indices.insert(indices.end(), row.begin(), row.end());
-    });
-  return RingNeighborhoods(vertexSharing, omega);
+      std::sort(scratch.Ring.begin(), scratch.Ring.end());
+      indices.insert(indices.end(), scratch.Ring.begin(), scratch.Ring.end());
+      if (ring == omega)
+      {
+        break;
+      }
+      scratch.Next.clear();
+      for (int v : scratch.Frontier)
+      {
+        for (const int* w = this->VertexNeighbors.RowBegin(v); w != this->VertexNeighbors.RowEnd(v); ++w)
+        {
+          if (scratch.VertexStamp[*w] != t)
+          {
+            scratch.VertexStamp[*w] = t;
+            scratch.Next.push_back(*w);
+          }
+        }
+      }
+      scratch.Frontier.swap(scratch.Next);
+    }
+  });
 }
 
 double BoundingBoxDiagonal(const std::vector<Vec3>& points)

@@ -149,20 +149,23 @@ void TestAgainstPlainVersions()
       trianglesAt[v].push_back(t);
     }
   }
-  CHECK(sameRows(topology.TriangleRings(2), plainRings(nt, 2, [&](int t) {
-    std::vector<int> around;
-    for (int v : mesh.Triangles[t])
-    {
-      for (int u : trianglesAt[v])
+  for (int omega : { 0, 1, 2, 3 })
+  {
+    CHECK(sameRows(topology.TriangleRings(omega), plainRings(nt, omega, [&](int t) {
+      std::vector<int> around;
+      for (int v : mesh.Triangles[t])
       {
-        if (u != t && std::find(around.begin(), around.end(), u) == around.end())
+        for (int u : trianglesAt[v])
         {
-          around.push_back(u);
+          if (u != t && std::find(around.begin(), around.end(), u) == around.end())
+          {
+            around.push_back(u);
+          }
         }
       }
-    }
-    return around;
-  })));
+      return around;
+    })));
+  }
 
   std::vector<std::pair<int, int>> pairs;
   std::uint32_t state = 7u;
