@@ -201,7 +201,7 @@ int vtkGHBECVTPolycube::RequestData(
   try
   {
     result = polycubehex::ConstructPolycubeWithFallback(mesh, labelSpace, segments, parameters, usedSkeleton,
-      [this](double f) { this->UpdateProgress(0.2 + 0.8 * f); });
+      [this](double f) { this->UpdateProgress(0.2 + 0.8 * f); }, surface.Topology.get());
   }
   catch (const std::exception& e)
   {

@@ -75,7 +75,8 @@ bool ExtractCheckedSurface(vtkAlgorithm* self, vtkPolyData* input, CheckedSurfac
   }
 
   surface.Report.TriangulatedCells = static_cast<int>(polygonsToSplit);
-  bool valid = PrepareSurface(raw, static_cast<int>(nonSurfaceCells), surface.Mesh, surface.SourcePoint, surface.Report);
+  bool valid = PrepareSurface(
+    raw, static_cast<int>(nonSurfaceCells), surface.Mesh, surface.SourcePoint, surface.Report, &surface.Topology);
   if (shortPolygons > 0)
   {
     surface.Report.Defects.DegenerateTriangles += static_cast<int>(shortPolygons);

@@ -17,6 +17,7 @@
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
+#include <memory>
 #include <vector>
 
 class vtkAlgorithm;
@@ -33,6 +34,7 @@ struct CheckedSurface
   std::vector<int> SourcePoint;        ///< input point of each mesh point
   vtkSmartPointer<vtkPolyData> Cells;  ///< the input's triangles (after triangulation), for cell data
   SurfaceReport Report;
+  std::unique_ptr<MeshTopology> Topology; ///< Mesh's topology, which the check built
 };
 
 /**

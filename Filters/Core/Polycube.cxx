@@ -117,7 +117,11 @@ namespace
 struct SurfaceConnectivity
 {
   SurfaceConnectivity(const TriangleMesh& mesh, int ringSize)
-    : Topology(mesh)
+    : SurfaceConnectivity(MeshTopology(mesh), ringSize)
+  {
+  }
+  SurfaceConnectivity(MeshTopology topology, int ringSize)
+    : Topology(std::move(topology))
     , Rings(Topology.TriangleRings(ringSize))
   {
   }
@@ -529,11 +533,11 @@ double RotationAngleDegrees(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b)
 
 PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std::vector<Eigen::Matrix3d>& labelSpace,
   const std::vector<int>& segments, const PolycubeParameters& parameters, bool& usedLabelSpace,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress, const MeshTopology* topology)
 {
   usedLabelSpace = !labelSpace.empty();
   const ProgressCallback firstHalf = [&](double f) { ReportProgress(progress, 0.5 * f); };
-  const SurfaceConnectivity connectivity(mesh, parameters.RingSize);
+  const SurfaceConnectivity connectivity(topology ? *topology : MeshTopology(mesh), parameters.RingSize);
   PolycubeResult result;
   if (labelSpace.empty())
   {

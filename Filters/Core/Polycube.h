@@ -82,10 +82,11 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
  * that order kept (with its Frame), as if they ran one after the other. Validity turns on small changes of pose (fertility: valid in 7 of 12 poses within 5° of its given
  * one), so a few nearby poses are cheap restarts. `usedLabelSpace` says whether the skeleton's result was kept.
  * Progress is reported from the calling thread only: the first passes up to one half, the poses the rest.
+ * `topology`, when given, is MeshTopology(mesh), which is then not built again.
  */
 PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std::vector<Eigen::Matrix3d>& labelSpace,
   const std::vector<int>& segments, const PolycubeParameters& parameters, bool& usedLabelSpace,
-  const ProgressCallback& progress = {});
+  const ProgressCallback& progress = {}, const MeshTopology* topology = nullptr);
 
 } // namespace polycubehex
 

@@ -125,8 +125,12 @@ std::vector<std::string> SurfaceReport::Warnings() const
 }
 
 bool PrepareSurface(const TriangleMesh& input, int nonTriangleCells, TriangleMesh& output,
-  std::vector<int>& sourcePoint, SurfaceReport& report)
+  std::vector<int>& sourcePoint, SurfaceReport& report, std::unique_ptr<MeshTopology>* topologyOut)
 {
+  if (topologyOut)
+  {
+    topologyOut->reset();
+  }
   const int triangulated = report.TriangulatedCells;
   report = SurfaceReport();
   report.TriangulatedCells = triangulated;
@@ -246,7 +250,7 @@ bool PrepareSurface(const TriangleMesh& input, int nonTriangleCells, TriangleMes
   TriangleMesh topologyMesh;
   topologyMesh.Points = output.Points;
   topologyMesh.Triangles = valid;
-  const MeshTopology topology(topologyMesh);
+  MeshTopology topology(topologyMesh);
   const CompressedRows& edgeTriangles = topology.GetEdgeTriangles();
   for (int e = 0; e < topology.NumberOfEdges(); ++e)
   {
@@ -331,6 +335,12 @@ bool PrepareSurface(const TriangleMesh& input, int nonTriangleCells, TriangleMes
     }
     report.FlippedInward = true;
     report.SignedVolume = -report.SignedVolume;
+  }
+  if (topologyOut && d.IsValid())
+  {
+    // Valid, every triangle was kept: the checks' topology is the output's, unless the triangles were flipped
+    // (a triangle's edge k is the one opposite its corner k).
+    *topologyOut = std::make_unique<MeshTopology>(report.FlippedInward ? MeshTopology(output) : std::move(topology));
   }
   return d.IsValid();
 }

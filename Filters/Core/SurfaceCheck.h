@@ -17,6 +17,7 @@
 
 #include "TriangleMesh.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -61,10 +62,12 @@ struct SurfaceReport
  * `sourcePoint[i]` is the index in `input.Points` of output point i (the first of a merged group), so that
  * point data can be carried over. Triangles keep their order and count (flipped in place when inward).
  * Triangles with an out-of-range index count as degenerate.
+ * @param topology when not null and the output is valid, receives the output's topology (the checks build it
+ * anyway), so that callers need not build it again; left empty otherwise.
  * @return true when the output is a valid surface (report.Defects.IsValid()).
  */
 bool PrepareSurface(const TriangleMesh& input, int nonTriangleCells, TriangleMesh& output,
-  std::vector<int>& sourcePoint, SurfaceReport& report);
+  std::vector<int>& sourcePoint, SurfaceReport& report, std::unique_ptr<MeshTopology>* topology = nullptr);
 
 } // namespace polycubehex
 

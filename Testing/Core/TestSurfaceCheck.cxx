@@ -1,11 +1,12 @@
 // The shared input check on deliberately broken meshes: each finds exactly its defect, with the right count,
-// and the lossless repairs do what they say.
+// and the lossless repairs do what they say; a valid surface's topology is handed out as built from the output.
 #include "SurfaceCheck.h"
 #include "TestHarness.h"
 #include "TestMeshes.h"
 
 #include <algorithm>
 #include <limits>
+#include <memory>
 #include <string>
 
 using namespace polycubehex;
@@ -228,6 +229,45 @@ void TestDuplicateAndUnusedPoints()
   CHECK_EQUAL(source.size(), size_t(12));
   CHECK_EQUAL(source[0], 0);
 }
+
+// The topology handed out is the output's, the same as one built from it, also after an inward surface was
+// flipped; an invalid surface hands out none.
+void TestTopologyHandedOut()
+{
+  auto same = [](const MeshTopology& a, const MeshTopology& b) {
+    auto rows = [](const CompressedRows& x, const CompressedRows& y) {
+      return x.Offsets == y.Offsets && x.Indices == y.Indices;
+    };
+    return a.GetEdgeVertices() == b.GetEdgeVertices() && a.GetTriangleEdges() == b.GetTriangleEdges() &&
+      rows(a.GetEdgeTriangles(), b.GetEdgeTriangles()) && rows(a.GetVertexTriangles(), b.GetVertexTriangles()) &&
+      rows(a.GetVertexNeighbors(), b.GetVertexNeighbors()) &&
+      rows(a.GetTriangleEdgeNeighbors(), b.GetTriangleEdgeNeighbors());
+  };
+  TriangleMesh sphere = testmeshes::Icosphere(2);
+  TriangleMesh inward = sphere;
+  for (Triangle& t : inward.Triangles)
+  {
+    std::swap(t[1], t[2]);
+  }
+  for (const TriangleMesh* input : { &sphere, &inward })
+  {
+    TriangleMesh fixed;
+    std::vector<int> source;
+    SurfaceReport r;
+    std::unique_ptr<MeshTopology> topology;
+    CHECK(PrepareSurface(*input, 0, fixed, source, r, &topology));
+    CHECK(topology != nullptr);
+    CHECK(topology && same(*topology, MeshTopology(fixed)));
+  }
+  TriangleMesh open = sphere;
+  open.Triangles.pop_back();
+  TriangleMesh fixed;
+  std::vector<int> source;
+  SurfaceReport r;
+  std::unique_ptr<MeshTopology> topology = std::make_unique<MeshTopology>(sphere);
+  CHECK(!PrepareSurface(open, 0, fixed, source, r, &topology));
+  CHECK(topology == nullptr);
+}
 } // namespace
 
 int main()
@@ -244,5 +284,6 @@ int main()
   TestNonFinite();
   TestInwardIsFlipped();
   TestDuplicateAndUnusedPoints();
+  TestTopologyHandedOut();
   return testharness::Finish("TestSurfaceCheck");
 }
