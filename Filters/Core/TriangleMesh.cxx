@@ -260,39 +260,31 @@ CompressedRows MeshTopology::TriangleRings(int omega) const
     }
     scratch.TriangleStamp[t] = t;
     indices.push_back(t);
+    // Appends to `out` the entries of the frontier vertices' rows that `stamp` has not seen for t.
+    auto gather = [&](const CompressedRows& rows, std::vector<int>& stamp, std::vector<int>& out) {
+      out.clear();
+      for (int v : scratch.Frontier)
+      {
+        for (const int* x = rows.RowBegin(v); x != rows.RowEnd(v); ++x)
+        {
+          if (stamp[*x] != t)
+          {
+            stamp[*x] = t;
+            out.push_back(*x);
+          }
+        }
+      }
+    };
     for (int ring = 1; ring <= omega && !scratch.Frontier.empty(); ++ring)
     {
-      scratch.Ring.clear();
-      for (int v : scratch.Frontier)
-      {
-        for (const int* u = this->VertexTriangles.RowBegin(v); u != this->VertexTriangles.RowEnd(v); ++u)
-        {
-          if (scratch.TriangleStamp[*u] != t)
-          {
-            scratch.TriangleStamp[*u] = t;
-            scratch.Ring.push_back(*u);
-          }
-        }
-      }
+      gather(this->VertexTriangles, scratch.TriangleStamp, scratch.Ring);
       std::sort(scratch.Ring.begin(), scratch.Ring.end());
       indices.insert(indices.end(), scratch.Ring.begin(), scratch.Ring.end());
-      if (ring == omega)
+      if (ring < omega)
       {
-        break;
+        gather(this->VertexNeighbors, scratch.VertexStamp, scratch.Next);
+        scratch.Frontier.swap(scratch.Next);
       }
-      scratch.Next.clear();
-      for (int v : scratch.Frontier)
-      {
-        for (const int* w = this->VertexNeighbors.RowBegin(v); w != this->VertexNeighbors.RowEnd(v); ++w)
-        {
-          if (scratch.VertexStamp[*w] != t)
-          {
-            scratch.VertexStamp[*w] = t;
-            scratch.Next.push_back(*w);
-          }
-        }
-      }
-      scratch.Frontier.swap(scratch.Next);
     }
   });
 }
