@@ -213,8 +213,7 @@ int RepairLabeling(const MeshTopology& topology, const WeightedGraph& triangles,
   // (with three neighbours, at most one label has two votes, and it then holds that label already): only the
   // triangles around a change are looked at again.
   std::vector<char> unsettled(nt, 1);
-  auto changedLabel = [&](int t) {
-    unsettled[t] = 1;
+  auto unsettleNeighbours = [&](int t) {
     for (const int* u = edgeNeighbours.RowBegin(t); u != edgeNeighbours.RowEnd(t); ++u)
     {
       unsettled[*u] = 1;
@@ -245,8 +244,7 @@ int RepairLabeling(const MeshTopology& topology, const WeightedGraph& triangles,
           if (label != labels[t] && votes[label] >= 2)
           {
             labels[t] = label;
-            changedLabel(t);
-            unsettled[t] = 0;
+            unsettleNeighbours(t);
             flipped = true;
             break;
           }
@@ -314,7 +312,8 @@ int RepairLabeling(const MeshTopology& topology, const WeightedGraph& triangles,
           if (charts[t] == worst)
           {
             labels[t] = target;
-            changedLabel(t);
+            unsettled[t] = 1; // its own label changed: it may now be a spike
+            unsettleNeighbours(t);
           }
         }
         changed = true;
