@@ -85,6 +85,7 @@ bool ExtractCheckedSurface(vtkAlgorithm* self, vtkPolyData* input, CheckedSurfac
   }
   if (!valid)
   {
+    surface.Topology.reset(); // nothing reads the topology of an invalid surface
     std::ostringstream message;
     message << "The input is not a closed, manifold, single-component triangle surface:";
     for (const std::string& e : surface.Report.Errors())

@@ -15,6 +15,7 @@
 #include <functional>
 #include <future>
 #include <map>
+#include <memory>
 
 namespace polycubehex
 {
@@ -116,16 +117,15 @@ namespace
 // depend on the triangles only, and are shared by every pass, posed or not.
 struct SurfaceConnectivity
 {
-  SurfaceConnectivity(const TriangleMesh& mesh, int ringSize)
-    : SurfaceConnectivity(MeshTopology(mesh), ringSize)
-  {
-  }
-  SurfaceConnectivity(MeshTopology topology, int ringSize)
-    : Topology(std::move(topology))
+  /// `given`, when not null, is MeshTopology(mesh) and must outlive this; otherwise it is built here.
+  SurfaceConnectivity(const TriangleMesh& mesh, int ringSize, const MeshTopology* given = nullptr)
+    : Built(given ? nullptr : std::make_unique<MeshTopology>(mesh))
+    , Topology(given ? *given : *Built)
     , Rings(Topology.TriangleRings(ringSize))
   {
   }
-  MeshTopology Topology;
+  std::unique_ptr<MeshTopology> Built;
+  const MeshTopology& Topology;
   CompressedRows Rings;
 };
 
@@ -537,7 +537,7 @@ PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std
 {
   usedLabelSpace = !labelSpace.empty();
   const ProgressCallback firstHalf = [&](double f) { ReportProgress(progress, 0.5 * f); };
-  const SurfaceConnectivity connectivity(topology ? *topology : MeshTopology(mesh), parameters.RingSize);
+  const SurfaceConnectivity connectivity(mesh, parameters.RingSize, topology);
   PolycubeResult result;
   if (labelSpace.empty())
   {
