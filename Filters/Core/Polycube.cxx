@@ -567,9 +567,14 @@ PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std
   {
     poses.push_back(aligned);
   }
-  for (int axis = 0; axis < 3; ++axis)
+  // Both ways about each axis: fertility, in the poses where its first passes fail, is valid in none of the
+  // aligned frame and its three turns one way, but turned the other way about y.
+  for (const double turn : { PoseJitterDegrees, -PoseJitterDegrees })
   {
-    poses.push_back(Eigen::AngleAxisd(PoseJitterDegrees * RadiansPerDegree, Eigen::Vector3d::Unit(axis)) * aligned);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      poses.push_back(Eigen::AngleAxisd(turn * RadiansPerDegree, Eigen::Vector3d::Unit(axis)) * aligned);
+    }
   }
   // Two poses at a time (SideBySide): the first valid one in the list's order is kept, as if they ran one after the
   // other.

@@ -1,10 +1,11 @@
 // vtkGHBECVTPolycube on the real surfaces of ../shared/data with its defaults and no hand edits: for each model
 // charts, corners, validity, flipped triangles and seconds; valid on all 6 models (the issue asks for at least
 // 4; the bar is what is measured, so that a regression shows), each valid one
-// with no flipped triangle and every chart a polycube face (a valid labeling). Then each model again in two
-// fixed rotated poses, all 12 valid: the cube-aligned poses the filter falls back to make validity depend on the
+// with no flipped triangle and every chart a polycube face (a valid labeling). Then each model again in three
+// fixed rotated poses, all 18 valid: the cube-aligned poses the filter falls back to make validity depend on the
 // shape, not on the coordinates it came in (without them, 11 of 18 random rotations of these models were
-// valid). Skipped when the folder is absent.
+// valid). In the third, 30° about z, fertility is valid neither in the skeleton's frames nor in world axes, and
+// the first four of those poses fail too. Skipped when the folder is absent.
 #include "FilterTesting.h"
 #include "vtkGHBECVTPolycube.h"
 
@@ -26,8 +27,9 @@ int main(int argc, char* argv[])
   }
   const char* models[] = { "bunny_igl.obj", "bust_hexgen.obj", "eight.obj", "fertility_hexgen.obj",
     "hepta_hexgen.obj", "rockerarm_hexgen.obj" };
-  // (angle in degrees, axis): none, then two arbitrary rotations.
-  const double poses[][4] = { { 0.0, 0.0, 0.0, 1.0 }, { 117.0, 0.3, -0.8, 0.5 }, { 63.0, -0.6, 0.2, 0.77 } };
+  // (angle in degrees, axis): none, then three arbitrary rotations.
+  const double poses[][4] = { { 0.0, 0.0, 0.0, 1.0 }, { 117.0, 0.3, -0.8, 0.5 }, { 63.0, -0.6, 0.2, 0.77 },
+    { 30.0, 0.0, 0.0, 1.0 } };
   int valid = 0, present = 0, rotatedValid = 0, rotated = 0;
   for (const char* model : models)
   {
@@ -82,7 +84,7 @@ int main(int argc, char* argv[])
   if (present == 6)
   {
     CHECK(valid == 6);
-    CHECK(rotatedValid == 12);
+    CHECK(rotatedValid == 18);
   }
   return testharness::Finish("TestGHBECVTPolycubeSharedData");
 }
