@@ -120,6 +120,7 @@ int vtkPolycubeHexMesher::RequestData(
   {
     parameters.CellSize = this->CellSize * polycubehex::BoundingBoxDiagonal(polycube);
   }
+  parameters.AcceptableScaledJacobian = this->AcceptableScaledJacobian;
   parameters.Pillowing = this->Pillowing;
   parameters.Smoothing.SmoothingIterations = this->SmoothingIterations;
   parameters.Smoothing.OptimizationIterations = this->OptimizationIterations;
@@ -201,6 +202,7 @@ void vtkPolycubeHexMesher::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "CellSize: " << this->CellSize << "\n";
   os << indent << "TargetNumberOfCells: " << this->TargetNumberOfCells << "\n";
+  os << indent << "AcceptableScaledJacobian: " << this->AcceptableScaledJacobian << "\n";
   os << indent << "Pillowing: " << (this->Pillowing ? "On" : "Off") << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "OptimizationIterations: " << this->OptimizationIterations << "\n";

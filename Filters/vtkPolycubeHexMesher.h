@@ -18,8 +18,8 @@
  * `MeanScaledJacobian`, `NumberOfInvertedCells` (scaled Jacobian ≤ 0), `HausdorffDistance` (two-sided, point to
  * cell, between the mesh boundary and the input, vtkHausdorffDistancePointSetFilter), `RelativeHausdorffDistance`
  * (divided by the input's bounding-box diagonal), `CellSize` (the one used: when a grid leaves an inverted hex
- * or the polycube folds on the lattice, grids of 0.85, 0.7, 0.6 and 0.5 times it are tried and the first without
- * one kept), `GridAttempts`, `GridCells` (before pillowing) and `Seconds`
+ * or one below AcceptableScaledJacobian, or the polycube folds on the lattice, grids of 0.85, 0.7, 0.6 and 0.5
+ * times it are tried and the first without either kept, else the best), `GridAttempts`, `GridCells` (before pillowing) and `Seconds`
  * (quantization and grid, mapping, pillowing, smoothing, quality).
  * Output port 1 "Parametric Hex Mesh": the same hexes at `ParametricCoordinates` (polycube coordinates).
  *
@@ -51,6 +51,15 @@ public:
    */
   vtkSetClampMacro(TargetNumberOfCells, int, 0, VTK_INT_MAX);
   vtkGetMacro(TargetNumberOfCells, int);
+  ///@}
+
+  ///@{
+  /**
+   * A grid with no inverted hex is tried again with smaller cells (see CellSize in the output's field data)
+   * while its worst hex's scaled Jacobian is below this. 0: only inverted hexes cause a retry. Default 0.1.
+   */
+  vtkSetClampMacro(AcceptableScaledJacobian, double, 0.0, 1.0);
+  vtkGetMacro(AcceptableScaledJacobian, double);
   ///@}
 
   ///@{
@@ -94,6 +103,7 @@ protected:
 
   double CellSize = 0.03;
   int TargetNumberOfCells = 0;
+  double AcceptableScaledJacobian = 0.1;
   bool Pillowing = true;
   int SmoothingIterations = 30;
   int OptimizationIterations = 100;

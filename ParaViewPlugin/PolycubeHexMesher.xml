@@ -40,6 +40,14 @@
           and Cell Size is ignored.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="AcceptableScaledJacobian" command="SetAcceptableScaledJacobian" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          A grid with no inverted hex is tried again with smaller cells (0.85, 0.7, 0.6 and 0.5 times the cell
+          size, the best kept) while its worst hex's scaled Jacobian is below this; 0: only inverted hexes cause
+          a retry. The Cell Size in the output's field data is the one used.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Pillowing" command="SetPillowing" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
@@ -72,6 +80,7 @@
       <PropertyGroup label="Grid">
         <Property name="CellSize"/>
         <Property name="TargetNumberOfCells"/>
+        <Property name="AcceptableScaledJacobian"/>
         <Property name="Pillowing"/>
       </PropertyGroup>
       <PropertyGroup label="Smoothing">

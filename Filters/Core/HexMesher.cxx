@@ -91,7 +91,9 @@ HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>&
 {
   // A grid that leaves an inverted hex is tried again with smaller cells (the fold usually sits where a part is
   // one or two cells thick); the first without one is kept, else the one with the fewest, then the best. So is a
-  // polycube whose surface folds on the lattice (a short polycube edge rounded away): smaller cells keep it.
+  // polycube whose surface folds on the lattice (a short polycube edge rounded away): smaller cells keep it. And
+  // so is a grid whose worst hex is nearly flat (fertility at 30° about z: 0.05 at the default cell size, 0.33 at
+  // 0.6 times it).
   constexpr double Factors[] = { 1.0, 0.85, 0.7, 0.6, 0.5 };
   HexMesherResult best;
   int bestInverted = -1;
@@ -133,7 +135,7 @@ HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>&
       bestInverted = inverted;
       bestMinimum = minimum;
     }
-    if (inverted == 0)
+    if (inverted == 0 && minimum >= parameters.AcceptableScaledJacobian)
     {
       break;
     }

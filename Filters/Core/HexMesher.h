@@ -22,6 +22,8 @@ struct HexMesherParameters
   double CellSize = 0.0;
   bool Pillowing = true;
   double PillowDepth = 0.3; ///< of the mean boundary edge length
+  /// A grid without an inverted hex but with a hex whose scaled Jacobian is below this is also tried again.
+  double AcceptableScaledJacobian = 0.1;
   HexSmoothingParameters Smoothing;
 };
 
@@ -39,9 +41,10 @@ struct HexMesherResult
 };
 
 /**
- * When a grid leaves an inverted hex, or the polycube surface folds on the lattice (a short polycube edge rounded
- * away), grids of 0.85, 0.7, 0.6 and 0.5 times the cell size are tried in turn; the first without an inverted
- * hex is kept (else the one with the fewest, then the best minimum; with no grid at all, the first error).
+ * When a grid leaves an inverted hex or one below AcceptableScaledJacobian, or the polycube surface folds on the
+ * lattice (a short polycube edge rounded away), grids of 0.85, 0.7, 0.6 and 0.5 times the cell size are tried in
+ * turn; the first without an inverted hex whose minimum scaled Jacobian is acceptable is kept (else the one with
+ * the fewest inverted hexes, then the best minimum; with no grid at all, the first error).
  */
 HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>& polycube,
   const std::vector<int>& labels, const HexMesherParameters& parameters, const ProgressCallback& progress = {});

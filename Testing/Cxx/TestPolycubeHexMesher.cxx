@@ -1,7 +1,7 @@
 // vtkPolycubeHexMesher on the Data models: all-hex, conforming meshes with no inverted hex, a closed manifold
 // boundary of the input's genus, scaled Jacobian ≥ 0.5, Hausdorff ≤ 1% of the diagonal, volume within 2%;
 // pillowing; ProjectToSurface off keeps the boundary where the mapping put it; field data against the cell data;
-// determinism; progress; errors on what is not a valid polycube.
+// the retry for a poor worst hex; determinism; progress; errors on what is not a valid polycube.
 #include "FilterTesting.h"
 #include "vtkGHBECVTPolycube.h"
 #include "vtkPolycubeHexMesher.h"
@@ -232,6 +232,34 @@ void TestCellSize(const std::string& data)
   CHECK(Field(target, "GridCells") > 1000 && Field(target, "GridCells") < 3000);
 }
 
+// The quality retry: a grid whose worst hex is below AcceptableScaledJacobian is tried again with smaller cells and
+// the best kept. No grid of the L-block reaches 1, so all five are tried, and the one kept is at least as good as
+// the first; with 0, or the default 0.1 (its first grid's worst hex is far above), the first grid is kept.
+void TestAcceptableScaledJacobian(const std::string& data)
+{
+  auto lBlock = filtertesting::ReadSurface(data + "/l_block.vtp");
+  auto first = HexMesh(lBlock, [](vtkPolycubeHexMesher* m) { m->SetCellSize(0.06); });
+  auto onlyInverted = HexMesh(lBlock, [](vtkPolycubeHexMesher* m) {
+    m->SetCellSize(0.06);
+    m->SetAcceptableScaledJacobian(0.0);
+  });
+  auto unreachable = HexMesh(lBlock, [](vtkPolycubeHexMesher* m) {
+    m->SetCellSize(0.06);
+    m->SetAcceptableScaledJacobian(1.0);
+  });
+  std::cout << "l_block at h = 0.06: worst hex " << Field(first, "MinScaledJacobian") << " in 1 grid; asking for 1: "
+            << Field(unreachable, "MinScaledJacobian") << " after " << Field(unreachable, "GridAttempts")
+            << " grids (cell " << Field(unreachable, "CellSize") << " against " << Field(first, "CellSize") << ")\n";
+  CHECK_EQUAL(Field(first, "GridAttempts"), 1.0);
+  CHECK(Field(first, "MinScaledJacobian") >= 0.1);
+  CHECK_EQUAL(Field(onlyInverted, "GridAttempts"), 1.0);
+  CHECK_EQUAL(Field(onlyInverted, "MinScaledJacobian"), Field(first, "MinScaledJacobian"));
+  CHECK_EQUAL(Field(unreachable, "GridAttempts"), 5.0);
+  CHECK_EQUAL(Field(unreachable, "NumberOfInvertedCells"), 0.0);
+  CHECK(Field(unreachable, "MinScaledJacobian") >= Field(first, "MinScaledJacobian"));
+  CHECK(Field(unreachable, "CellSize") <= Field(first, "CellSize"));
+}
+
 void TestDeterminism(const std::string& data)
 {
   auto torus = filtertesting::ReadSurface(data + "/torus.vtp");
@@ -315,6 +343,7 @@ int main(int argc, char* argv[])
   TestPillowing(data);
   TestProjectToSurfaceOff(data);
   TestCellSize(data);
+  TestAcceptableScaledJacobian(data);
   TestDeterminism(data);
   TestProgressAndErrors(data);
   return testharness::Finish("TestPolycubeHexMesher");

@@ -3,9 +3,10 @@
 // inverted hexes, Hausdorff distance and seconds. Zero inverted hexes on every model with a valid polycube,
 // and a minimum and mean scaled Jacobian at least the authors' hand-assisted meshes' (fertility 0.202 / 0.798,
 // rockerarm 0.101 / 0.817, hepta 0.242 / 0.897). A model without a valid polycube is reported, not meshed.
-// Then fertility in a rotated pose, where only a cube-aligned pose of its own gives a valid polycube (its axes
-// rotated against the input's) and the default cells fold a short polycube edge on the lattice: meshed all the
-// same, with the authors' figures. Skipped when the folder is absent.
+// Then fertility in two rotated poses, where only a cube-aligned pose of its own gives a valid polycube (its axes
+// rotated against the input's) and the default cells fold a short polycube edge on the lattice (117°) or leave a
+// nearly flat hex (30° about z): meshed all the same, with the authors' figures. Skipped when the folder is
+// absent.
 #include "FilterTesting.h"
 #include "vtkGHBECVTPolycube.h"
 #include "vtkPolycubeHexMesher.h"
@@ -71,10 +72,17 @@ int main(int argc, char* argv[])
   }
   std::cout << meshed << " of 6 models meshed\n";
   const std::string fertility = shared + "/fertility_hexgen.obj";
-  if (std::ifstream(fertility))
+  // (angle in degrees, axis): at 117° the default cells fold a short polycube edge on the lattice; at 30° about z
+  // they leave a hex of scaled Jacobian 0.05, below AcceptableScaledJacobian.
+  const double poses[][4] = { { 117.0, 0.3, -0.8, 0.5 }, { 30.0, 0.0, 0.0, 1.0 } };
+  for (const auto& pose : poses)
   {
+    if (!std::ifstream(fertility))
+    {
+      break;
+    }
     vtkNew<vtkTransform> rotation;
-    rotation->RotateWXYZ(117.0, 0.3, -0.8, 0.5);
+    rotation->RotateWXYZ(pose[0], pose[1], pose[2], pose[3]);
     vtkNew<vtkTransformPolyDataFilter> posed;
     posed->SetInputData(filtertesting::ReadSurface(fertility));
     posed->SetTransform(rotation);
@@ -92,11 +100,11 @@ int main(int argc, char* argv[])
     if (mesh->GetNumberOfCells() > 0)
     {
       auto field = [mesh](const char* name) { return mesh->GetFieldData()->GetArray(name)->GetTuple1(0); };
-      std::printf("fertility rotated 117°: %lld hexes, scaled Jacobian min %.3f mean %.3f, %d inverted, Hausdorff "
+      std::printf("fertility rotated %.0f°: %lld hexes, scaled Jacobian min %.3f mean %.3f, %d inverted, Hausdorff "
                   "%.4f of the diagonal, grid attempts %d\n",
-        static_cast<long long>(mesh->GetNumberOfCells()), field("MinScaledJacobian"), field("MeanScaledJacobian"),
-        static_cast<int>(field("NumberOfInvertedCells")), field("RelativeHausdorffDistance"),
-        static_cast<int>(field("GridAttempts")));
+        pose[0], static_cast<long long>(mesh->GetNumberOfCells()), field("MinScaledJacobian"),
+        field("MeanScaledJacobian"), static_cast<int>(field("NumberOfInvertedCells")),
+        field("RelativeHausdorffDistance"), static_cast<int>(field("GridAttempts")));
       CHECK_EQUAL(field("NumberOfInvertedCells"), 0.0);
       CHECK(field("MinScaledJacobian") >= 0.202);
       CHECK(field("MeanScaledJacobian") >= 0.798);
