@@ -78,9 +78,10 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
  * as soon as the skeleton's pass turns out valid. When neither is valid (or, without a skeleton, the world-axes
  * pass is not), HBECVT runs in poses that depend on the shape rather than on its coordinates: the cube-aligned
  * frame (CubeAlignment.h; skipped when it is the world's up to the cube's symmetries, already tried) and that
- * frame turned by PoseJitterDegrees about each of its axes one way, then the other way, two at a time on two threads, the first valid one in
- * that order kept (with its Frame), as if they ran one after the other. Validity turns on small changes of pose (fertility: valid in 7 of 12 poses within 5° of its given
- * one), so a few nearby poses are cheap restarts. `usedLabelSpace` says whether the skeleton's result was kept.
+ * frame turned by PoseJitterDegrees about each of its axes one way, then the other way, two at a time on two
+ * threads, the first valid one in that order kept (with its Frame), as if they ran one after the other. Validity
+ * turns on small changes of pose (fertility: valid in 7 of 12 poses within 5° of its given one), so a few nearby
+ * poses are cheap restarts. `usedLabelSpace` says whether the skeleton's result was kept.
  * Progress is reported from the calling thread only: the first passes up to one half, the poses the rest.
  * `topology`, when given, is MeshTopology(mesh), which is then not built again.
  */
