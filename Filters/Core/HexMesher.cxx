@@ -104,6 +104,9 @@ HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>&
   {
     HexMesherParameters scaled = parameters;
     scaled.CellSize = parameters.CellSize * factor;
+    // With a grid free of inverted hexes in hand (retrying for a better worst hex), a grid whose folds survive
+    // the untangling is discarded anyway.
+    scaled.Smoothing.StopWhenInverted = bestInverted == 0;
     // The first grid takes the progress bar to 0.9, a retry only within the last tenth.
     const double from = attempt == 0 ? 0.0 : 0.9, span = attempt == 0 ? 0.9 : 0.09;
     HexMesherResult result = MeshPolycubeOnce(

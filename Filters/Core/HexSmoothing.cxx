@@ -578,6 +578,11 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
   {
     UntangleHexes(mesh, boundary);
     optimize(true);
+    if (parameters.StopWhenInverted && CountInvertedHexes(mesh) > 0)
+    {
+      ReportProgress(progress, 1.0);
+      return kept;
+    }
   }
   relax(true, MaxMeanRelaxRounds, 0);
   relax(false, MaxRelaxRounds, MaxMeanRelaxRounds);

@@ -30,6 +30,9 @@ struct HexSmoothingParameters
   int OptimizationIterations = 100;
   bool ProjectToSurface = true; ///< off: boundary vertices stay where the mapping put them
   double QualityThreshold = 0.6; ///< hexes below this scaled Jacobian are optimized
+  /// Stop after the untangling when a hex is still inverted, without the relaxation and the mean's climb: for a
+  /// caller that will discard such a mesh (its relaxation can grind for a minute on the folds).
+  bool StopWhenInverted = false;
 };
 
 /// @return the number of vertex moves kept.
