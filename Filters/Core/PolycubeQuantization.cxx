@@ -74,8 +74,14 @@ QuantizedPolycube QuantizePolycube(const TriangleMesh& polycube, const MeshTopol
   }
   TriangleMesh lattice{ result.Lattice, polycube.Triangles };
   const double latticeDiagonal = BoundingBoxDiagonal(lattice.Points);
-  result.FlippedTriangles =
-    UntanglePolycube(lattice, topology, labels, 1e-12 * latticeDiagonal * latticeDiagonal, 50, lattice.Points);
+  const double flipThreshold = 1e-12 * latticeDiagonal * latticeDiagonal;
+  result.FlippedTriangles = UntanglePolycube(lattice, topology, labels, flipThreshold, 50, lattice.Points);
+  if (result.FlippedTriangles > 0)
+  {
+    // What single vertex moves leave (a fan squeezed between planes the lattice moved closer) is laid out again
+    // as a patch, as in the polycube's own construction.
+    result.FlippedTriangles = UntanglePatches(lattice, topology, labels, flipThreshold, lattice.Points);
+  }
   result.Lattice = lattice.Points;
   return result;
 }

@@ -3,10 +3,10 @@
 // inverted hexes, Hausdorff distance and seconds. Zero inverted hexes on every model with a valid polycube,
 // and a minimum and mean scaled Jacobian at least the authors' hand-assisted meshes' (fertility 0.202 / 0.798,
 // rockerarm 0.101 / 0.817, hepta 0.242 / 0.897). A model without a valid polycube is reported, not meshed.
-// Then fertility in two rotated poses, where only a cube-aligned pose of its own gives a valid polycube (its axes
-// rotated against the input's) and the default cells fold a short polycube edge on the lattice (117°) or leave a
-// nearly flat hex (30° about z): meshed all the same, with the authors' figures. Skipped when the folder is
-// absent.
+// Then fertility in three rotated poses: two where only a cube-aligned pose of its own gives a valid polycube
+// (its axes rotated against the input's) and the lattice folds a short polycube edge (117°) or the default cells
+// leave a nearly flat hex (30° about z), and one where the skeleton's frames give the polycube and the lattice
+// folds it (14.55°): meshed all the same, with the authors' figures. Skipped when the folder is absent.
 #include "FilterTesting.h"
 #include "vtkGHBECVTPolycube.h"
 #include "vtkPolycubeHexMesher.h"
@@ -72,9 +72,13 @@ int main(int argc, char* argv[])
   }
   std::cout << meshed << " of 6 models meshed\n";
   const std::string fertility = shared + "/fertility_hexgen.obj";
-  // (angle in degrees, axis): at 117° the default cells fold a short polycube edge on the lattice; at 30° about z
-  // they leave a hex of scaled Jacobian 0.05, below AcceptableScaledJacobian.
-  const double poses[][4] = { { 117.0, 0.3, -0.8, 0.5 }, { 30.0, 0.0, 0.0, 1.0 } };
+  // (angle in degrees, axis, whether the skeleton's frames give the polycube): at 117° the lattice folds a short
+  // polycube edge, which the quantization's patch untangling unfolds; at 30° about z the default cells leave a hex
+  // of scaled Jacobian 0.05, below AcceptableScaledJacobian; at 14.55° the skeleton's frames give a valid
+  // polycube of 44 corners that folded on the lattice at every cell size until the quantization untangled
+  // patches.
+  const double poses[][5] = { { 117.0, 0.3, -0.8, 0.5, 0.0 }, { 30.0, 0.0, 0.0, 1.0, 0.0 },
+    { 14.55, -0.65, -0.17, 1.66, 1.0 } };
   for (const auto& pose : poses)
   {
     if (!std::ifstream(fertility))
@@ -95,12 +99,19 @@ int main(int argc, char* argv[])
     vtkDataArray* frame = labeled->GetArray("PolycubeFrame");
     vtkUnstructuredGrid* mesh = mesher->GetOutput(0);
     CHECK_EQUAL(labeled->GetArray("PolycubeValid")->GetTuple1(0), 1.0);
-    CHECK(frame->GetTuple1(0) != 1.0); // a pose of its own
+    if (pose[4] != 0.0)
+    {
+      CHECK_EQUAL(labeled->GetArray("UsedCurveSkeleton")->GetTuple1(0), 1.0);
+    }
+    else
+    {
+      CHECK(frame->GetTuple1(0) != 1.0); // a pose of its own
+    }
     CHECK(mesh->GetNumberOfCells() > 0);
     if (mesh->GetNumberOfCells() > 0)
     {
       auto field = [mesh](const char* name) { return mesh->GetFieldData()->GetArray(name)->GetTuple1(0); };
-      std::printf("fertility rotated %.0f°: %lld hexes, scaled Jacobian min %.3f mean %.3f, %d inverted, Hausdorff "
+      std::printf("fertility rotated %.2f°: %lld hexes, scaled Jacobian min %.3f mean %.3f, %d inverted, Hausdorff "
                   "%.4f of the diagonal, grid attempts %d\n",
         pose[0], static_cast<long long>(mesh->GetNumberOfCells()), field("MinScaledJacobian"),
         field("MeanScaledJacobian"), static_cast<int>(field("NumberOfInvertedCells")),
