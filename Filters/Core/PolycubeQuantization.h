@@ -7,7 +7,7 @@
  * planes keep their order and distinct planes never collapse (ALGORITHMS.md §4's trap). Every coordinate on that
  * axis then follows the piecewise-linear monotone map through those breakpoints, which puts the planes exactly
  * on the lattice and keeps each chart planar. A separable monotone map can still flip a thin triangle, so the
- * result is untangled (PolycubeUntangling.h).
+ * result is untangled (PolycubeUntangling.h): single vertex moves, then patches for what they leave.
  *
  * Preconditions: `polycube` is a valid polycube surface (vtkGHBECVTPolycube's PolycubeValid = 1) and h > 0.
  */
