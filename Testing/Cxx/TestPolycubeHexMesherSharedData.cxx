@@ -72,23 +72,32 @@ int main(int argc, char* argv[])
   }
   std::cout << meshed << " of 6 models meshed\n";
   const std::string fertility = shared + "/fertility_hexgen.obj";
-  // (angle in degrees, axis, whether the skeleton's frames give the polycube): at 117° the lattice folds a short
-  // polycube edge, which the quantization's patch untangling unfolds; at 30° about z the default cells leave a hex
-  // of scaled Jacobian 0.05, below AcceptableScaledJacobian; at 14.55° the skeleton's frames give a valid
-  // polycube of 44 corners that folded on the lattice at every cell size until the quantization untangled
-  // patches.
-  const double poses[][5] = { { 117.0, 0.3, -0.8, 0.5, 0.0 }, { 30.0, 0.0, 0.0, 1.0, 0.0 },
-    { 14.55, -0.65, -0.17, 1.66, 1.0 } };
-  for (const auto& pose : poses)
+  // At 117° the lattice folds a short polycube edge, which the quantization's patch untangling unfolds; at 30°
+  // about z the default cells leave a hex of scaled Jacobian 0.05, below AcceptableScaledJacobian; at 14.55° the
+  // skeleton's frames give a valid polycube of 44 corners that folded on the lattice at every cell size until the
+  // quantization untangled patches.
+  struct Pose
   {
-    if (!std::ifstream(fertility))
+    double Degrees, Axis[3];
+    bool SkeletonFrames; ///< the skeleton's frames give the polycube, not a cube-aligned pose
+  };
+  const Pose poses[] = { { 117.0, { 0.3, -0.8, 0.5 }, false }, { 30.0, { 0.0, 0.0, 1.0 }, false },
+    { 14.55, { -0.65, -0.17, 1.66 }, true } };
+  vtkSmartPointer<vtkPolyData> surface;
+  if (std::ifstream(fertility))
+  {
+    surface = filtertesting::ReadSurface(fertility);
+  }
+  for (const Pose& pose : poses)
+  {
+    if (!surface)
     {
       break;
     }
     vtkNew<vtkTransform> rotation;
-    rotation->RotateWXYZ(pose[0], pose[1], pose[2], pose[3]);
+    rotation->RotateWXYZ(pose.Degrees, pose.Axis[0], pose.Axis[1], pose.Axis[2]);
     vtkNew<vtkTransformPolyDataFilter> posed;
-    posed->SetInputData(filtertesting::ReadSurface(fertility));
+    posed->SetInputData(surface);
     posed->SetTransform(rotation);
     vtkNew<vtkGHBECVTPolycube> polycube;
     polycube->SetInputConnection(posed->GetOutputPort());
@@ -99,7 +108,7 @@ int main(int argc, char* argv[])
     vtkDataArray* frame = labeled->GetArray("PolycubeFrame");
     vtkUnstructuredGrid* mesh = mesher->GetOutput(0);
     CHECK_EQUAL(labeled->GetArray("PolycubeValid")->GetTuple1(0), 1.0);
-    if (pose[4] != 0.0)
+    if (pose.SkeletonFrames)
     {
       CHECK_EQUAL(labeled->GetArray("UsedCurveSkeleton")->GetTuple1(0), 1.0);
     }
@@ -113,7 +122,7 @@ int main(int argc, char* argv[])
       auto field = [mesh](const char* name) { return mesh->GetFieldData()->GetArray(name)->GetTuple1(0); };
       std::printf("fertility rotated %.2f°: %lld hexes, scaled Jacobian min %.3f mean %.3f, %d inverted, Hausdorff "
                   "%.4f of the diagonal, grid attempts %d\n",
-        pose[0], static_cast<long long>(mesh->GetNumberOfCells()), field("MinScaledJacobian"),
+        pose.Degrees, static_cast<long long>(mesh->GetNumberOfCells()), field("MinScaledJacobian"),
         field("MeanScaledJacobian"), static_cast<int>(field("NumberOfInvertedCells")),
         field("RelativeHausdorffDistance"), static_cast<int>(field("GridAttempts")));
       CHECK_EQUAL(field("NumberOfInvertedCells"), 0.0);
