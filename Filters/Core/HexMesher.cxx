@@ -119,7 +119,6 @@ HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>&
       if (bestInverted < 0 && !failed)
       {
         best = std::move(result);
-        best.Attempts = attempt;
         failed = true;
       }
       if (folds && bestInverted < 0)
@@ -134,7 +133,6 @@ HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>&
     {
       best = std::move(result);
       best.CellSize = scaled.CellSize;
-      best.Attempts = attempt;
       bestInverted = inverted;
       bestMinimum = minimum;
     }
@@ -143,6 +141,8 @@ HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>&
       break;
     }
   }
+  // Every grid made, whichever was kept: a retry that finds nothing better still cost its time.
+  best.Attempts = attempt;
   ReportProgress(progress, 1.0);
   return best;
 }

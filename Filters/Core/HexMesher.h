@@ -35,7 +35,7 @@ struct HexMesherResult
   QuantizedPolycube Quantized;
   int GridHexes = 0;               ///< before pillowing
   double CellSize = 0.0;           ///< the cell size used (smaller than asked when the first grid left an inverted hex)
-  int Attempts = 1;                ///< grids tried
+  int Attempts = 1;                ///< grids made, the kept one among them
   std::string Error;               ///< names the stage and the reason; empty on success
   double Seconds[4] = { 0, 0, 0, 0 }; ///< quantization + grid, mapping, pillowing, smoothing
 };

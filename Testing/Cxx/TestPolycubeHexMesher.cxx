@@ -234,7 +234,9 @@ void TestCellSize(const std::string& data)
 
 // The quality retry: a grid whose worst hex is below AcceptableScaledJacobian is tried again with smaller cells and
 // the best kept. No grid of the L-block reaches 1, so all five are tried, and the one kept is at least as good as
-// the first; with 0, or the default 0.1 (its first grid's worst hex is far above), the first grid is kept.
+// the first; with 0, or the default 0.1 (its first grid's worst hex is far above), the first grid is kept. No grid
+// of the box reaches 1 either, and none is better than its first, which is kept: GridAttempts still counts the five
+// grids made, not the kept one's place.
 void TestAcceptableScaledJacobian(const std::string& data)
 {
   auto lBlock = filtertesting::ReadSurface(data + "/l_block.vtp");
@@ -258,6 +260,20 @@ void TestAcceptableScaledJacobian(const std::string& data)
   CHECK_EQUAL(Field(unreachable, "NumberOfInvertedCells"), 0.0);
   CHECK(Field(unreachable, "MinScaledJacobian") >= Field(first, "MinScaledJacobian"));
   CHECK(Field(unreachable, "CellSize") <= Field(first, "CellSize"));
+
+  auto box = filtertesting::ReadSurface(data + "/box.vtp");
+  auto boxFirst = HexMesh(box, [](vtkPolycubeHexMesher* m) { m->SetCellSize(0.06); });
+  auto boxUnreachable = HexMesh(box, [](vtkPolycubeHexMesher* m) {
+    m->SetCellSize(0.06);
+    m->SetAcceptableScaledJacobian(1.0);
+  });
+  std::cout << "box at h = 0.06, asking for 1: " << Field(boxUnreachable, "GridAttempts") << " grids, kept cell "
+            << Field(boxUnreachable, "CellSize") << " (first " << Field(boxFirst, "CellSize") << "), worst hex "
+            << Field(boxUnreachable, "MinScaledJacobian") << "\n";
+  CHECK_EQUAL(Field(boxFirst, "GridAttempts"), 1.0);
+  CHECK_EQUAL(Field(boxUnreachable, "CellSize"), Field(boxFirst, "CellSize"));
+  CHECK_EQUAL(Field(boxUnreachable, "MinScaledJacobian"), Field(boxFirst, "MinScaledJacobian"));
+  CHECK_EQUAL(Field(boxUnreachable, "GridAttempts"), 5.0);
 }
 
 void TestDeterminism(const std::string& data)
