@@ -16,16 +16,16 @@
  *
  * When the skeleton's frames give no valid polycube, the labeling is redone in world axes (HBECVT) and kept if
  * that one is valid; field data `UsedCurveSkeleton` says which was kept. When neither is valid, HBECVT is tried
- * in the surface's cube-aligned pose and three poses 2° from it (a pose that depends on the shape, not on its
- * coordinates); the first valid one is kept, and then the labels and `PolycubeCoordinates` are in that pose's
- * axes: field data `PolycubeFrame` (9 values, row-major) is the rotation from the input's coordinates to the
- * polycube's axes, the identity otherwise.
+ * in the surface's cube-aligned pose, then in that pose turned by 2° about each of its axes, one way and then the
+ * other (poses that depend on the shape, not on its coordinates); the first valid one is kept, and then the
+ * labels and `PolycubeCoordinates` are in that pose's axes: field data `PolycubeFrame` (9 values, row-major) is
+ * the rotation from the input's coordinates to the polycube's axes, the identity otherwise.
  *
  * Output port 0 "Labeled Surface": the input with cell data `PolycubeLabel` (0..5 = +X, −X, +Y, −Y, +Z, −Z, in the
  * polycube's own axes) and `ChartId`, point data `PolycubeCoordinates` and `IsCorner`, field data
  * `NumberOfCharts`, `NumberOfCorners`, `PolycubeValid`, `FlippedTriangles`, `InvalidReasons`, `Iterations`,
- * `UsedCurveSkeleton`, `PolycubeFrame`, `CVTNumberOfCharts`, `CVTNumberOfCorners` (before repair), `Seconds` (labeling, repair,
- * deformation).
+ * `UsedCurveSkeleton`, `PolycubeFrame`, `CVTNumberOfCharts`, `CVTNumberOfCorners` (before repair), `Seconds`
+ * (labeling, repair, deformation).
  * Output port 1 "Polycube": the same triangles at `PolycubeCoordinates`, with the same cell data.
  *
  * Preconditions: those of vtkCurveSkeleton (closed, manifold, one component; repaired or reported by the

@@ -12,7 +12,8 @@
         surface. The skeleton is computed with the Curve Skeleton defaults unless one is connected to the
         Skeleton input (together with that filter's Surface output as Input). When the skeleton's frames give no
         valid polycube, world normals are tried (UsedCurveSkeleton = 0), and when those give none either, poses of
-        the surface's own (its cube-aligned frame and three poses 2 degrees from it); the polycube's axes are then
+        the surface's own (its cube-aligned frame, then that frame turned by 2 degrees about each of its axes, one
+        way and then the other); the polycube's axes are then
         rotated against the input's, by the rotation in the field data PolycubeFrame.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
