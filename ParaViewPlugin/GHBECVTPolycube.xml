@@ -13,8 +13,8 @@
         Skeleton input (together with that filter's Surface output as Input). When the skeleton's frames give no
         valid polycube, world normals are tried (UsedCurveSkeleton = 0), and when those give none either, poses of
         the surface's own (its cube-aligned frame, then that frame turned by 2 degrees about each of its axes, one
-        way and then the other); the polycube's axes are then
-        rotated against the input's, by the rotation in the field data PolycubeFrame.
+        way and then the other); the polycube's axes are then rotated against the input's, by the rotation in the
+        field data PolycubeFrame.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
