@@ -1,0 +1,103 @@
+"""Surfaces in random poses: the polycube alone, or the whole pipeline, per model and seed, as a table.
+
+Each pose is the rotation drawn by numpy.random.default_rng(seed): a normal axis, then an angle uniform in
+[0°, 180°), as the README's surveys use. Run from the source tree after building build/vtk:
+
+    PYTHONPATH=build/vtk/lib/python3/dist-packages /usr/bin/python3 Testing/Benchmark/random_poses.py \
+        [--polycube] --seeds FIRST END MODEL...
+
+--polycube: vtkCurveSkeleton then vtkGHBECVTPolycube with their defaults (validity, charts, corners, which frames
+were kept, the polycube filter's seconds); otherwise polycubehex.mesh_surface with its defaults (the hex mesh's
+figures and the whole pipeline's seconds). Seeds FIRST to END − 1. A model that is not there is skipped with a
+message (the shared data live beside the project, in ../shared/data).
+"""
+
+import argparse
+import os
+import sys
+import time
+
+import numpy as np
+import polycubehex
+from polycubehex import io
+from vtkmodules.vtkCommonTransforms import vtkTransform
+from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
+
+
+def random_pose(surface, seed):
+    """The surface turned by seed's rotation; returns (surface, axis, angle in degrees)."""
+    rng = np.random.default_rng(seed)
+    axis = rng.normal(size=3)
+    angle = rng.uniform(0.0, 180.0)
+    transform = vtkTransform()
+    transform.RotateWXYZ(angle, *axis)
+    rotate = vtkTransformPolyDataFilter()
+    rotate.SetTransform(transform)
+    rotate.SetInputData(surface)
+    rotate.Update()
+    return rotate.GetOutput(), axis / np.linalg.norm(axis), angle
+
+
+def kept_frames(field):
+    if field.GetArray("UsedCurveSkeleton").GetTuple1(0):
+        return "skeleton"
+    frame = [field.GetArray("PolycubeFrame").GetValue(i) for i in range(9)]
+    return "world" if np.allclose(frame, np.eye(3).ravel()) else "pose"
+
+
+def polycube_row(surface):
+    skeleton = polycubehex.vtkCurveSkeleton()
+    skeleton.SetInputData(surface)
+    skeleton.Update()
+    polycube = polycubehex.vtkGHBECVTPolycube()
+    polycube.SetInputConnection(0, skeleton.GetOutputPort(1))
+    polycube.SetSkeletonConnection(skeleton.GetOutputPort(0))
+    started = time.perf_counter()
+    polycube.Update()
+    seconds = time.perf_counter() - started
+    field = polycube.GetOutput(0).GetFieldData()
+    value = lambda name: int(field.GetArray(name).GetTuple1(0))
+    return ["yes" if value("PolycubeValid") else "no", value("NumberOfCharts"), value("NumberOfCorners"),
+            kept_frames(field), f"{seconds:.2f}"]
+
+
+def pipeline_row(surface):
+    _, report = polycubehex.mesh_surface(surface)
+    polycube, hexes = report["stages"]["polycube"], report.get("hex") or {}
+    row = ["yes" if polycube.get("valid") else "no", polycube.get("corners")]
+    if not hexes:
+        return row + ["–"] * 6 + [f"{report['total_seconds']:.1f}", report.get("error") or ""]
+    return row + [hexes["cells"], f"{hexes['min_scaled_jacobian']:.3f}", f"{hexes['mean_scaled_jacobian']:.3f}",
+                  f"{hexes['hausdorff_relative']:.3f}", hexes["inverted"], hexes["grid_attempts"],
+                  f"{report['total_seconds']:.1f}", ""]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--polycube", action="store_true", help="the polycube alone, not the whole pipeline")
+    parser.add_argument("--seeds", nargs=2, type=int, default=[0, 10], metavar=("FIRST", "END"))
+    parser.add_argument("models", nargs="+", help="closed triangle surfaces (.obj, .vtp, ...)")
+    arguments = parser.parse_args()
+    text = {"model", "axis", "valid", "frames", "error"}
+    if arguments.polycube:
+        columns = ["valid", "charts", "corners", "frames", "polycube s"]
+    else:
+        columns = ["valid", "corners", "hexes", "min SJ", "mean SJ", "Hausdorff / diagonal", "inverted", "grids",
+                   "total s", "error"]
+    header = ["model", "seed", "axis", "angle"] + columns
+    print("| " + " | ".join(header) + " |")
+    print("|" + "".join("---|" if name in text else "---:|" for name in header))
+    for path in arguments.models:
+        if not os.path.exists(path):
+            print(f"skipped {path}: no such file (the shared data live in ../shared/data)", file=sys.stderr)
+            continue
+        surface = io.read_surface(path)
+        for seed in range(*arguments.seeds):
+            posed, axis, angle = random_pose(surface, seed)
+            row = polycube_row(posed) if arguments.polycube else pipeline_row(posed)
+            cells = [os.path.basename(path), seed, "(" + ", ".join(f"{c:.2f}" for c in axis) + ")", f"{angle:.1f}°"]
+            print("| " + " | ".join(str(c) for c in cells + row) + " |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
