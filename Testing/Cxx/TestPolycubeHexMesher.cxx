@@ -239,16 +239,20 @@ void TestCellSize(const std::string& data)
 // grids made, not the kept one's place.
 void TestAcceptableScaledJacobian(const std::string& data)
 {
+  // At h = 0.06; a negative threshold leaves the filter's default.
+  auto mesh = [](vtkPolyData* surface, double acceptable = -1.0) {
+    return HexMesh(surface, [acceptable](vtkPolycubeHexMesher* m) {
+      m->SetCellSize(0.06);
+      if (acceptable >= 0.0)
+      {
+        m->SetAcceptableScaledJacobian(acceptable);
+      }
+    });
+  };
   auto lBlock = filtertesting::ReadSurface(data + "/l_block.vtp");
-  auto first = HexMesh(lBlock, [](vtkPolycubeHexMesher* m) { m->SetCellSize(0.06); });
-  auto onlyInverted = HexMesh(lBlock, [](vtkPolycubeHexMesher* m) {
-    m->SetCellSize(0.06);
-    m->SetAcceptableScaledJacobian(0.0);
-  });
-  auto unreachable = HexMesh(lBlock, [](vtkPolycubeHexMesher* m) {
-    m->SetCellSize(0.06);
-    m->SetAcceptableScaledJacobian(1.0);
-  });
+  auto first = mesh(lBlock);
+  auto onlyInverted = mesh(lBlock, 0.0);
+  auto unreachable = mesh(lBlock, 1.0);
   std::cout << "l_block at h = 0.06: worst hex " << Field(first, "MinScaledJacobian") << " in 1 grid; asking for 1: "
             << Field(unreachable, "MinScaledJacobian") << " after " << Field(unreachable, "GridAttempts")
             << " grids (cell " << Field(unreachable, "CellSize") << " against " << Field(first, "CellSize") << ")\n";
@@ -262,11 +266,8 @@ void TestAcceptableScaledJacobian(const std::string& data)
   CHECK(Field(unreachable, "CellSize") <= Field(first, "CellSize"));
 
   auto box = filtertesting::ReadSurface(data + "/box.vtp");
-  auto boxFirst = HexMesh(box, [](vtkPolycubeHexMesher* m) { m->SetCellSize(0.06); });
-  auto boxUnreachable = HexMesh(box, [](vtkPolycubeHexMesher* m) {
-    m->SetCellSize(0.06);
-    m->SetAcceptableScaledJacobian(1.0);
-  });
+  auto boxFirst = mesh(box);
+  auto boxUnreachable = mesh(box, 1.0);
   std::cout << "box at h = 0.06, asking for 1: " << Field(boxUnreachable, "GridAttempts") << " grids, kept cell "
             << Field(boxUnreachable, "CellSize") << " (first " << Field(boxFirst, "CellSize") << "), worst hex "
             << Field(boxUnreachable, "MinScaledJacobian") << "\n";
