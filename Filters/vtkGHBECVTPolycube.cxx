@@ -196,6 +196,7 @@ int vtkGHBECVTPolycube::RequestData(
   parameters.MaxIterations = this->MaxIterations;
   parameters.MinimumChartArea = this->MinimumChartArea;
   parameters.MaxRepairIterations = this->MaxRepairIterations;
+  parameters.SearchReach = this->SearchReach;
   polycubehex::PolycubeResult result;
   bool usedSkeleton = false;
   try
@@ -222,6 +223,7 @@ int vtkGHBECVTPolycube::RequestData(
   polycubehex::AddFieldValue(field, "FlippedTriangles", result.FlippedTriangles);
   polycubehex::AddFieldValue(field, "Iterations", result.Iterations);
   polycubehex::AddFieldValue(field, "UsedCurveSkeleton", usedSkeleton ? 1 : 0);
+  polycubehex::AddFieldValue(field, "SearchReach", result.SearchReach);
   std::vector<double> frame; // row-major: the polycube's axes in the input's coordinates
   for (int i = 0; i < 3; ++i)
   {
@@ -280,4 +282,5 @@ void vtkGHBECVTPolycube::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
   os << indent << "MinimumChartArea: " << this->MinimumChartArea << "\n";
   os << indent << "MaxRepairIterations: " << this->MaxRepairIterations << "\n";
+  os << indent << "SearchReach: " << this->SearchReach << "\n";
 }

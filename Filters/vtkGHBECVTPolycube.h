@@ -21,10 +21,16 @@
  * labels and `PolycubeCoordinates` are in that pose's axes: field data `PolycubeFrame` (9 values, row-major) is
  * the rotation from the input's coordinates to the polycube's axes, the identity otherwise.
  *
+ * The relabel and untangling stages reach a number of vertex rings around the folds, so on a finer mesh of the
+ * same shape the same fold can lie beyond them (the bunny Loop-subdivided once). When neither the passes nor
+ * the poses give a valid polycube and one of them ended with more folds than those stages take on, the passes
+ * (and the poses, unless the world-axes pass ran out of reach again) are tried again with twice the reach, up
+ * to four times SearchReach; field data `SearchReach` is the reach of the kept result.
+ *
  * Output port 0 "Labeled Surface": the input with cell data `PolycubeLabel` (0..5 = +X, −X, +Y, −Y, +Z, −Z, in the
  * polycube's own axes) and `ChartId`, point data `PolycubeCoordinates` and `IsCorner`, field data
  * `NumberOfCharts`, `NumberOfCorners`, `PolycubeValid`, `FlippedTriangles`, `InvalidReasons`, `Iterations`,
- * `UsedCurveSkeleton`, `PolycubeFrame`, `CVTNumberOfCharts`, `CVTNumberOfCorners` (before repair), `Seconds`
+ * `UsedCurveSkeleton`, `PolycubeFrame`, `SearchReach`, `CVTNumberOfCharts`, `CVTNumberOfCorners` (before repair), `Seconds`
  * (labeling, repair, deformation).
  * Output port 1 "Polycube": the same triangles at `PolycubeCoordinates`, with the same cell data.
  *
@@ -100,6 +106,17 @@ public:
   vtkGetMacro(MaxRepairIterations, int);
   ///@}
 
+  ///@{
+  /**
+   * The reach the relabel and untangling stages start with, in multiples of their vertex rings (the relabel
+   * rounds move the fold front SearchReach rings a round, the patches reach 5 · SearchReach rings, the trials
+   * re-solve within 4 · SearchReach rings and take up to 120 · SearchReach² folds). Doubled up to four times
+   * when the folds stay out of reach. Default 1; 2 or 4 skip the first attempts on a mesh known to be fine.
+   */
+  vtkSetClampMacro(SearchReach, int, 1, 64);
+  vtkGetMacro(SearchReach, int);
+  ///@}
+
 protected:
   vtkGHBECVTPolycube();
   ~vtkGHBECVTPolycube() override = default;
@@ -115,6 +132,7 @@ protected:
   int MaxIterations = 100;
   double MinimumChartArea = 0.002;
   int MaxRepairIterations = 10;
+  int SearchReach = 1;
 
 private:
   vtkGHBECVTPolycube(const vtkGHBECVTPolycube&) = delete;

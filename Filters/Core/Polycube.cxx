@@ -41,6 +41,9 @@ constexpr int MeasuredFlips = 100;
 constexpr int HopelessFirstFitFactor = 12;
 // How far around a relabelled region the polycube surface is solved again (vertex rings).
 constexpr int RelabelRings = 4;
+// The fallback doubles the stages' reach (Polycube.h) up to this many times the given one: enough for the bunny
+// Loop-subdivided twice (111,456 triangles, valid at reach 4).
+constexpr int MaxReachFactor = 4;
 // The turn of the nearby poses (ConstructPolycubeWithFallback), and how near a cube rotation of the world the
 // aligned frame must be to count as the world's pose.
 constexpr double PoseJitterDegrees = 2.0;
@@ -153,6 +156,7 @@ struct PassInput
   const std::vector<Eigen::Matrix3d>& LabelSpace;
   const PolycubeParameters& Parameters;
   const ProgressCallback& Progress;
+  int Reach() const { return std::max(1, this->Parameters.SearchReach); }
 };
 
 // A pass's labeling as its stages refine it: the labels, their check and the polycube surface they give.
@@ -202,21 +206,20 @@ std::vector<int> LabelTriangles(const Eigen::MatrixXd& normals, const Compressed
   return labels;
 }
 
-// A fold means the labeling cuts across the mesh there: a flipped triangle with a vertex on another chart takes
-// that chart's label (the one among its edge neighbours that fits its normal best), and the repair and
-// deformation run again, while that lowers the number of flips.
-void RelabelFlippedTriangles(const PassInput& in, PassState& state)
+// The labels one relabel round proposes: each flipped triangle takes the label, among its edge neighbours' other
+// labels, that fits its normal best; then, reach − 1 times, a flipped triangle that kept its label takes the
+// best-fitting label of its edge neighbours that changed. The fold front moves up to `reach` rings a round.
+std::vector<int> RelabelRoundLabels(const PassInput& in, const PassState& state)
 {
   const int nt = in.Mesh.NumberOfTriangles();
-  const int rounds = in.Parameters.MaxRepairIterations;
   const CompressedRows& edgeNeighbours = in.Topology.GetTriangleEdgeNeighbors();
-  for (int round = 0; round < rounds && state.Surface.FlippedTriangles > 0; ++round)
+  std::vector<int> labels = state.Labels;
+  for (int step = 0; step < in.Reach(); ++step)
   {
-    ReportProgress(in.Progress, 0.8 + 0.05 * round / rounds);
-    std::vector<int> labels = state.Labels;
+    std::vector<int> next = labels;
     for (int t = 0; t < nt; ++t)
     {
-      if (!state.Surface.Flipped[t])
+      if (!state.Surface.Flipped[t] || labels[t] != state.Labels[t])
       {
         continue;
       }
@@ -224,9 +227,9 @@ void RelabelFlippedTriangles(const PassInput& in, PassState& state)
       double bestFit = -2.0;
       for (const int* u = edgeNeighbours.RowBegin(t); u != edgeNeighbours.RowEnd(t); ++u)
       {
-        const int candidate = state.Labels[*u];
+        const int candidate = labels[*u];
         const double fit = in.Normals.row(t).dot(LabelDirection(candidate).transpose());
-        if (candidate != state.Labels[t] && fit > bestFit)
+        if (candidate != labels[t] && (step == 0 || candidate != state.Labels[*u]) && fit > bestFit)
         {
           bestFit = fit;
           best = candidate;
@@ -234,9 +237,24 @@ void RelabelFlippedTriangles(const PassInput& in, PassState& state)
       }
       if (best >= 0)
       {
-        labels[t] = best;
+        next[t] = best;
       }
     }
+    labels.swap(next);
+  }
+  return labels;
+}
+
+// A fold means the labeling cuts across the mesh there: a flipped triangle with a vertex on another chart takes
+// that chart's label (RelabelRoundLabels), and the repair and deformation run again, while that lowers the number
+// of flips.
+void RelabelFlippedTriangles(const PassInput& in, PassState& state)
+{
+  const int rounds = in.Parameters.MaxRepairIterations;
+  for (int round = 0; round < rounds && state.Surface.FlippedTriangles > 0; ++round)
+  {
+    ReportProgress(in.Progress, 0.8 + 0.05 * round / rounds);
+    std::vector<int> labels = RelabelRoundLabels(in, state);
     RepairLabeling(in.Topology, in.Triangles, in.Parameters.MinimumChartArea, 50, labels);
     LabelingCheck check = CheckLabeling(in.Mesh, in.Topology, in.Triangles, labels);
     PolycubeSurface candidate = DeformToPolycube(in.Mesh, in.Topology, labels, in.LabelSpace);
@@ -256,8 +274,8 @@ void UntangleFewFolds(const PassInput& in, const std::vector<int>& labels, Patch
   if (surface.FlippedTriangles > 0 && surface.FlippedTriangles <= PatchableFlips(in.Mesh.NumberOfTriangles()))
   {
     const double diagonal = BoundingBoxDiagonal(surface.Coordinates);
-    surface.FlippedTriangles =
-      UntanglePatches(in.Mesh, in.Topology, labels, 1e-12 * diagonal * diagonal, surface.Coordinates, &layouts);
+    surface.FlippedTriangles = UntanglePatches(
+      in.Mesh, in.Topology, labels, 1e-12 * diagonal * diagonal, surface.Coordinates, &layouts, in.Reach());
   }
 }
 
@@ -305,6 +323,13 @@ void StretchShortEdges(const PassInput& in, PatchLayoutCache& layouts, PassState
   }
 }
 
+// The most folds the relabel trials take on: a fold region at `reach` times the resolution holds about reach²
+// times the triangles.
+int RelabelableFlips(const PassInput& in)
+{
+  return MaxRelabelFlipped * in.Reach() * in.Reach();
+}
+
 // The last few folds: the folded triangles and the triangles around them take, as a whole, one label of their
 // neighbourhood (best normal fit first); kept when the labeling stays valid and folds less.
 void RelabelFoldRegions(const PassInput& in, PatchLayoutCache& layouts, PassState& state)
@@ -312,7 +337,7 @@ void RelabelFoldRegions(const PassInput& in, PatchLayoutCache& layouts, PassStat
   const int nt = in.Mesh.NumberOfTriangles();
   const CompressedRows& vertexTriangles = in.Topology.GetVertexTriangles();
   for (int trial = 0; trial < MaxRelabelTrials && state.Surface.FlippedTriangles > 0 &&
-       state.Surface.FlippedTriangles <= MaxRelabelFlipped;)
+       state.Surface.FlippedTriangles <= RelabelableFlips(in);)
   {
     std::vector<int> region;
     for (int t = 0; t < nt; ++t)
@@ -360,7 +385,7 @@ void RelabelFoldRegions(const PassInput& in, PatchLayoutCache& layouts, PassStat
       // Only around the region: elsewhere the surface is already unfolded, and solving it again would only
       // fold there what the patch stage unfolded before.
       const DeformationAnchor anchor =
-        AnchorAwayFrom(in.Mesh, in.Topology, state.Labels, labels, state.Surface.Coordinates, RelabelRings);
+        AnchorAwayFrom(in.Mesh, in.Topology, state.Labels, labels, state.Surface.Coordinates, RelabelRings * in.Reach());
       const int hopeless = HopelessFlips(in, state);
       PolycubeSurface candidate =
         DeformToPolycube(in.Mesh, in.Topology, labels, in.LabelSpace, {}, &anchor, hopeless);
@@ -475,6 +500,9 @@ PolycubeResult ConstructPolycubeOn(const TriangleMesh& mesh, const SurfaceConnec
       " triangle(s) flipped against their label in the polycube deformation");
   }
   result.Valid = result.InvalidReasons.empty();
+  result.SearchReach = in.Reach();
+  result.OutOfReach = !result.Valid && !hopeless && state.Check.Valid() && state.Surface.Solved &&
+    state.Surface.FlippedTriangles > std::min(patchable, RelabelableFlips(in));
   ReportProgress(progress, 1.0);
   return result;
 }
@@ -529,55 +557,69 @@ double RotationAngleDegrees(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b)
   const double cosine = std::max(-1.0, std::min(1.0, 0.5 * ((a * b.transpose()).trace() - 1.0)));
   return std::acos(cosine) / RadiansPerDegree;
 }
-} // namespace
 
-PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std::vector<Eigen::Matrix3d>& labelSpace,
-  const std::vector<int>& segments, const PolycubeParameters& parameters, bool& usedLabelSpace,
-  const ProgressCallback& progress, const MeshTopology* topology)
+// Hands out what is left of the progress range: each call takes a share of the rest, so that attempts whose
+// number is not known beforehand still report monotonically.
+class ProgressShares
+{
+public:
+  explicit ProgressShares(const ProgressCallback& progress)
+    : Progress(progress)
+  {
+  }
+  ProgressCallback Take(double share)
+  {
+    const double begin = this->Done, end = this->Done + share * (1.0 - this->Done);
+    this->Done = end;
+    return [this, begin, end](double f) { ReportProgress(this->Progress, begin + f * (end - begin)); };
+  }
+
+private:
+  const ProgressCallback& Progress;
+  double Done = 0.0;
+};
+
+// Which of a reach's attempts ran out of it.
+struct OutOfReach
+{
+  bool Any = false;
+  bool WorldAxes = false; ///< the first passes' world-axes pass
+};
+
+// The first passes: the skeleton's frames and world axes side by side (the skeleton's kept when both or neither
+// are valid), or world axes alone.
+PolycubeResult FirstPasses(const TriangleMesh& mesh, const SurfaceConnectivity& connectivity,
+  const std::vector<Eigen::Matrix3d>& labelSpace, const std::vector<int>& segments,
+  const PolycubeParameters& parameters, const ProgressCallback& progress, bool& usedLabelSpace, OutOfReach& outOfReach)
 {
   usedLabelSpace = !labelSpace.empty();
-  const ProgressCallback firstHalf = [&](double f) { ReportProgress(progress, 0.5 * f); };
-  const SurfaceConnectivity connectivity(mesh, parameters.RingSize, topology);
-  PolycubeResult result;
   if (labelSpace.empty())
   {
-    result = ConstructPolycubeOn(mesh, connectivity, labelSpace, segments, parameters, firstHalf);
-  }
-  else
-  {
-    auto passes = SideBySide(
-      [&](const ProgressCallback& r) { return ConstructPolycubeOn(mesh, connectivity, labelSpace, segments, parameters, r); },
-      [&](const ProgressCallback& r) { return ConstructPolycubeOn(mesh, connectivity, {}, segments, parameters, r); },
-      firstHalf);
-    result = std::move(passes.first);
-    if (!result.Valid && passes.second.Valid)
-    {
-      usedLabelSpace = false;
-      result = std::move(passes.second);
-    }
-  }
-  if (result.Valid)
-  {
-    ReportProgress(progress, 1.0);
+    PolycubeResult result = ConstructPolycubeOn(mesh, connectivity, labelSpace, segments, parameters, progress);
+    outOfReach.Any = outOfReach.WorldAxes = result.OutOfReach;
     return result;
   }
-  const Eigen::Matrix3d aligned = CubeAlignedFrame(mesh);
-  std::vector<Eigen::Matrix3d> poses;
-  if (RotationAngleDegrees(aligned, NearestCubeRotation(aligned)) > SamePoseDegrees)
+  auto passes = SideBySide(
+    [&](const ProgressCallback& r) { return ConstructPolycubeOn(mesh, connectivity, labelSpace, segments, parameters, r); },
+    [&](const ProgressCallback& r) { return ConstructPolycubeOn(mesh, connectivity, {}, segments, parameters, r); },
+    progress);
+  outOfReach.WorldAxes = passes.second.OutOfReach;
+  outOfReach.Any = passes.first.OutOfReach || passes.second.OutOfReach;
+  if (!passes.first.Valid && passes.second.Valid)
   {
-    poses.push_back(aligned);
+    usedLabelSpace = false;
+    return std::move(passes.second);
   }
-  // Both ways about each axis: fertility, in the poses where its first passes fail, is valid in none of the
-  // aligned frame and its three turns one way, but turned the other way about y.
-  for (const double turn : { PoseJitterDegrees, -PoseJitterDegrees })
-  {
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      poses.push_back(Eigen::AngleAxisd(turn * RadiansPerDegree, Eigen::Vector3d::Unit(axis)) * aligned);
-    }
-  }
-  // Two poses at a time (SideBySide): the first valid one in the list's order is kept, as if they ran one after the
-  // other.
+  return std::move(passes.first);
+}
+
+// HBECVT in the surface's own poses (`poses`, rotations of the input), two at a time (SideBySide): the first
+// valid one in the list's order is kept, as if they ran one after the other. `outOfReach`: whether a pose ran out
+// of reach.
+PolycubeResult InPoses(const TriangleMesh& mesh, const SurfaceConnectivity& connectivity,
+  const std::vector<Eigen::Matrix3d>& poses, const std::vector<int>& segments, const PolycubeParameters& parameters,
+  const ProgressCallback& progress, bool& outOfReach)
+{
   auto inPose = [&](size_t k, const ProgressCallback& report) {
     TriangleMesh posed = mesh;
     for (Vec3& p : posed.Points)
@@ -589,25 +631,102 @@ PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std
     attempt.Frame = poses[k];
     return attempt;
   };
+  outOfReach = false;
   for (size_t k = 0; k < poses.size(); k += 2)
   {
-    const ProgressCallback report = [&](double f) { ReportProgress(progress, 0.5 + 0.5 * (k + 2 * f) / poses.size()); };
+    const ProgressCallback report = [&](double f) { ReportProgress(progress, (k + 2 * f) / poses.size()); };
     auto attempts = k + 1 < poses.size()
       ? SideBySide([&](const ProgressCallback& r) { return inPose(k, r); },
           [&](const ProgressCallback& r) { return inPose(k + 1, r); }, report)
       : std::make_pair(inPose(k, report), PolycubeResult());
     for (PolycubeResult* candidate : { &attempts.first, &attempts.second })
     {
+      outOfReach = outOfReach || candidate->OutOfReach;
       if (candidate->Valid)
       {
-        usedLabelSpace = false;
-        ReportProgress(progress, 1.0);
         return std::move(*candidate);
       }
     }
   }
+  return PolycubeResult();
+}
+} // namespace
+
+PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std::vector<Eigen::Matrix3d>& labelSpace,
+  const std::vector<int>& segments, const PolycubeParameters& parameters, bool& usedLabelSpace,
+  const ProgressCallback& progress, const MeshTopology* topology)
+{
+  const SurfaceConnectivity connectivity(mesh, parameters.RingSize, topology);
+  ProgressShares shares(progress);
+  std::vector<Eigen::Matrix3d> poses;
+  auto ensurePoses = [&]() {
+    if (!poses.empty())
+    {
+      return;
+    }
+    const Eigen::Matrix3d aligned = CubeAlignedFrame(mesh);
+    if (RotationAngleDegrees(aligned, NearestCubeRotation(aligned)) > SamePoseDegrees)
+    {
+      poses.push_back(aligned);
+    }
+    // Both ways about each axis: fertility, in the poses where its first passes fail, is valid in none of the
+    // aligned frame and its three turns one way, but turned the other way about y.
+    for (const double turn : { PoseJitterDegrees, -PoseJitterDegrees })
+    {
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        poses.push_back(Eigen::AngleAxisd(turn * RadiansPerDegree, Eigen::Vector3d::Unit(axis)) * aligned);
+      }
+    }
+  };
+  const int firstReach = std::max(1, parameters.SearchReach);
+  PolycubeResult first;
+  bool firstUsedLabelSpace = !labelSpace.empty();
+  for (int reach = firstReach; reach <= MaxReachFactor * firstReach; reach *= 2)
+  {
+    PolycubeParameters reaching = parameters;
+    reaching.SearchReach = reach;
+    const bool last = 2 * reach > MaxReachFactor * firstReach;
+    OutOfReach outOfReach;
+    bool used = false;
+    PolycubeResult result =
+      FirstPasses(mesh, connectivity, labelSpace, segments, reaching, shares.Take(0.5), used, outOfReach);
+    if (result.Valid)
+    {
+      usedLabelSpace = used;
+      ReportProgress(progress, 1.0);
+      return result;
+    }
+    if (reach == firstReach)
+    {
+      first = std::move(result);
+      firstUsedLabelSpace = used;
+    }
+    // The poses are world-axes passes too: at a larger reach they are tried only when the world-axes pass was
+    // within it, or at the last reach. At the first they always are: a pass can run out of reach for its pose's
+    // labeling as well as for the mesh's resolution (fertility turned by 117°: 375 folds left at every reach in
+    // world axes, valid in a fallback pose).
+    if (reach == firstReach || !outOfReach.WorldAxes || last)
+    {
+      ensurePoses();
+      bool posesOutOfReach = false;
+      result = InPoses(mesh, connectivity, poses, segments, reaching, shares.Take(0.5), posesOutOfReach);
+      if (result.Valid)
+      {
+        usedLabelSpace = false;
+        ReportProgress(progress, 1.0);
+        return result;
+      }
+      outOfReach.Any = outOfReach.Any || posesOutOfReach;
+    }
+    if (!outOfReach.Any)
+    {
+      break;
+    }
+  }
+  usedLabelSpace = firstUsedLabelSpace;
   ReportProgress(progress, 1.0);
-  return result;
+  return first;
 }
 
 } // namespace polycubehex

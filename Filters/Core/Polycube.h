@@ -16,6 +16,14 @@
  * stage takes (24% of the triangles, on a mesh of 5000 or more) stops there, invalid: measured, the single-vertex
  * untangling and the relabel rounds together leave at least a twelfth of a fit's flips. The polycube is
  * valid when the conditions hold and no deformed triangle is flipped; otherwise InvalidReasons says what failed.
+ *
+ * Reach: the relabel and untangling stages count in vertex rings, so on a finer mesh of the same shape the same
+ * fold spans more rings and more triangles, and stays out of their reach (the bunny Loop-subdivided once: 295
+ * triangles left folded after the patch stage, more than the trials take). With SearchReach = r the relabel
+ * rounds move the fold front up to r rings per round, the patches reach 5r rings, the trials re-solve within 4r
+ * rings and take up to 120 r² folds. A pass that ends invalid with a valid labeling but more folds than its
+ * stages took on (more than the patch stage's 2%, or than the trials' 120 r²) says so in OutOfReach.
+ *
  * With pre-segments, each segment is labelled by its own CVT (boundary term inside the segment only) and the
  * labels are joined before the repair.
  */
@@ -41,6 +49,8 @@ struct PolycubeParameters
   int MaxIterations = 100;
   double MinimumChartArea = 0.002; ///< fraction of the total area
   int MaxRepairIterations = 10;
+  /// r ≥ 1, the relabel and untangling stages' reach in multiples of their rings (above); the fallback doubles it.
+  int SearchReach = 1;
 };
 
 struct PolycubeResult
@@ -60,6 +70,9 @@ struct PolycubeResult
   int CVTCharts = 0;  ///< charts of the CVT labeling, before the repair
   int CVTCorners = 0; ///< corners of the CVT labeling, before the repair
   bool Valid = false;
+  int SearchReach = 1; ///< the reach of the stages that made this result
+  /// Invalid with a valid labeling, but with more folds left than the stages took on: more reach may help.
+  bool OutOfReach = false;
   std::vector<std::string> InvalidReasons;
   double LabelingSeconds = 0.0, RepairSeconds = 0.0, DeformationSeconds = 0.0;
 };
@@ -82,7 +95,14 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
  * threads, the first valid one in that order kept (with its Frame), as if they ran one after the other. Validity
  * turns on small changes of pose (fertility: valid in 7 of 12 poses within 5° of its given one), so a few nearby
  * poses are cheap restarts. `usedLabelSpace` says whether the skeleton's result was kept.
- * Progress is reported from the calling thread only: the first passes up to one half, the poses the rest.
+ * When neither the first passes nor the poses give a valid polycube and one of them ran out of reach
+ * (OutOfReach), all of it is tried again with twice the SearchReach, up to four times the given one: the first
+ * passes, then the poses, skipped when the world-axes pass ran out of reach again (the poses are world-axes
+ * passes too) except at the last reach. The first valid result is kept (its SearchReach says which); when none
+ * is, the result of the first passes at the given reach. At the given reach the poses always follow the first
+ * passes: a pass can also run out of reach for its pose's labeling rather than the mesh's resolution (fertility
+ * turned by 117°: 375 folds left in world axes at every reach, valid in a fallback pose).
+ * Progress is reported from the calling thread only, monotonically; every attempt takes half of what is left.
  * `topology`, when given, is MeshTopology(mesh), which is then not built again.
  */
 PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std::vector<Eigen::Matrix3d>& labelSpace,

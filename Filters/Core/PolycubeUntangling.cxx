@@ -828,8 +828,9 @@ std::vector<double> LayOutPatch(const TriangleMesh& mesh, const std::vector<int>
 } // namespace
 
 int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, const std::vector<int>& labels,
-  double flipThreshold, std::vector<Vec3>& x, PatchLayoutCache* cache)
+  double flipThreshold, std::vector<Vec3>& x, PatchLayoutCache* cache, int reach)
 {
+  const int patchRings = PatchRings * std::max(1, reach);
   const int nt = mesh.NumberOfTriangles();
   const CompressedRows& vertexTriangles = topology.GetVertexTriangles();
   auto flipped = [&](int t) { return SignedPolycubeArea(mesh, labels, x, t) <= flipThreshold; };
@@ -844,7 +845,7 @@ int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, cons
   std::vector<std::array<int, 3>> unknown(mesh.NumberOfPoints());
   for (int round = 0; round < PatchRounds && remaining > 0; ++round)
   {
-    // The triangles within PatchRings vertex rings of a flipped one, in any chart, split into the classes of
+    // The triangles within patchRings vertex rings of a flipped one, in any chart, split into the classes of
     // triangles connected through shared vertices: patches that share no vertex, laid out independently.
     std::vector<int> depth(nt, -1), frontier;
     for (int t = 0; t < nt; ++t)
@@ -855,7 +856,7 @@ int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, cons
         frontier.push_back(t);
       }
     }
-    for (int ring = 1; ring <= PatchRings; ++ring)
+    for (int ring = 1; ring <= patchRings; ++ring)
     {
       std::vector<int> next;
       for (int t : frontier)

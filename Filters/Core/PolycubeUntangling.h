@@ -58,10 +58,12 @@ struct PatchLayoutCache
  * @param cache layouts of earlier calls: a patch with the same triangles, labels and coordinates as one laid out
  * before takes that layout again without solving (callers that try many labelings which differ only locally
  * would otherwise lay out every unchanged patch again); may be null.
+ * @param reach the patches reach 5 · reach vertex rings around the folds instead of 5: on a finer mesh the same
+ * fold spans more rings (Polycube.h, "reach").
  * @return the number of flipped triangles left.
  */
 int UntanglePatches(const TriangleMesh& mesh, const MeshTopology& topology, const std::vector<int>& labels,
-  double flipThreshold, std::vector<Vec3>& coordinates, PatchLayoutCache* cache = nullptr);
+  double flipThreshold, std::vector<Vec3>& coordinates, PatchLayoutCache* cache = nullptr, int reach = 1);
 
 namespace detail
 {

@@ -8,8 +8,9 @@ function(polycubehex_filter_test name)
   cmake_parse_arguments(arg "" "" "ARGS" ${ARGN})
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE PolycubeHex::Filters
-    VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersExtraction VTK::FiltersGeneral VTK::FiltersSources
-    VTK::FiltersVerdict VTK::IOXML VTK::IOGeometry VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
+    VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersExtraction VTK::FiltersGeneral
+    VTK::FiltersModeling VTK::FiltersSources VTK::FiltersVerdict VTK::IOXML VTK::IOGeometry VTK::RenderingCore
+    VTK::RenderingOpenGL2 VTK::InteractionStyle
     VTK::TestingRendering)
   vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
   add_test(NAME Filters.${name} COMMAND ${name} ${arg_ARGS})

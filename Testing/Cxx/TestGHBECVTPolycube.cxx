@@ -1,5 +1,6 @@
 // vtkGHBECVTPolycube on the Data models: charts, corners and validity with known answers, the paper's
-// HBECVT / gHBECVT comparison on the parabola (also after rigid motions and scalings), λ, determinism, errors.
+// HBECVT / gHBECVT comparison on the parabola (also after rigid motions and scalings), λ, a finer mesh that needs
+// more reach, determinism, errors.
 #include "FilterTesting.h"
 #include "vtkCurveSkeleton.h"
 #include "vtkGHBECVTPolycube.h"
@@ -10,6 +11,7 @@
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
+#include <vtkLoopSubdivisionFilter.h>
 #include <vtkMath.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -179,6 +181,55 @@ void TestJunctions(const std::string& data)
   Expect(Build(filtertesting::ReadSurface(data + "/y_tubes.vtp"), true), "y_tubes", 10, 16);
 }
 
+void TestFineMesh(const std::string& data)
+{
+  // The Y tubes Loop-subdivided twice (64,000 triangles), in world axes. The stages count in vertex rings, and the
+  // same folds now span twice the rings and four times the triangles: at the first reach the patch stage leaves
+  // more than the trials take on, and the surface's own poses would not change that. With twice the reach the
+  // first pass is valid, in the input's axes. Starting at reach 2 gives the same polycube to the bit.
+  auto tubes = filtertesting::ReadSurface(data + "/y_tubes.vtp");
+  vtkNew<vtkGHBECVTPolycube> coarse;
+  coarse->SetInputData(tubes);
+  coarse->UseCurveSkeletonOff();
+  coarse->Update();
+  CHECK_EQUAL(Field(coarse->GetOutput(0), "PolycubeValid"), 1);
+  CHECK_EQUAL(Field(coarse->GetOutput(0), "SearchReach"), 1);
+  vtkNew<vtkLoopSubdivisionFilter> subdivision;
+  subdivision->SetInputData(tubes);
+  subdivision->SetNumberOfSubdivisions(2);
+  subdivision->Update();
+  vtkPolyData* fine = subdivision->GetOutput();
+  CHECK_EQUAL(fine->GetNumberOfCells(), 16 * tubes->GetNumberOfCells());
+  std::vector<int> labels[2];
+  std::vector<double> coordinates[2];
+  for (int start : { 1, 2 })
+  {
+    vtkNew<vtkGHBECVTPolycube> filter;
+    filter->SetInputData(fine);
+    filter->UseCurveSkeletonOff();
+    filter->SetSearchReach(start);
+    filter->Update();
+    const Polycube p{ Field(filter->GetOutput(0), "NumberOfCharts"), Field(filter->GetOutput(0), "NumberOfCorners"),
+      Field(filter->GetOutput(0), "PolycubeValid"), Field(filter->GetOutput(0), "FlippedTriangles") };
+    Expect(p, "y_tubes Loop-subdivided twice, HBECVT, starting at reach " + std::to_string(start), 8, 12);
+    CHECK_EQUAL(Field(filter->GetOutput(0), "SearchReach"), 2);
+    vtkDataArray* frame = filter->GetOutput(0)->GetFieldData()->GetArray("PolycubeFrame");
+    CHECK(frame->GetTuple1(0) == 1.0 && frame->GetTuple1(4) == 1.0 && frame->GetTuple1(8) == 1.0);
+    vtkDataArray* label = filter->GetOutput(0)->GetCellData()->GetArray("PolycubeLabel");
+    vtkDataArray* position = filter->GetOutput(0)->GetPointData()->GetArray("PolycubeCoordinates");
+    for (vtkIdType t = 0; t < label->GetNumberOfTuples(); ++t)
+    {
+      labels[start - 1].push_back(static_cast<int>(label->GetTuple1(t)));
+    }
+    for (vtkIdType i = 0; i < position->GetNumberOfValues(); ++i)
+    {
+      coordinates[start - 1].push_back(position->GetComponent(i / 3, static_cast<int>(i % 3)));
+    }
+  }
+  CHECK(labels[0] == labels[1]);
+  CHECK(coordinates[0] == coordinates[1]);
+}
+
 double LabelBoundaryLength(const Polycube& p)
 {
   double length = 0.0;
@@ -323,6 +374,7 @@ int main(int argc, char* argv[])
   TestTorus(data);
   TestJunctions(data);
   TestLambda();
+  TestFineMesh(data);
   TestDeterminismAndErrors(data);
   return testharness::Finish("TestGHBECVTPolycube");
 }

@@ -5,12 +5,15 @@
 // fixed rotated poses, all 18 valid: the cube-aligned poses the filter falls back to make validity depend on the
 // shape, not on the coordinates it came in (without them, 11 of 18 random rotations of these models were
 // valid). In the third, 30° about z, fertility is valid neither in the skeleton's frames nor in world axes, and
-// the first four of those poses fail too. Skipped when the folder is absent.
+// the first four of those poses fail too. Every one of them at the stages' first reach. Last, the bunny
+// Loop-subdivided once (27,864 triangles): the same folds span twice the vertex rings, beyond the stages' first
+// reach, and it is valid at twice the reach. Skipped when the folder is absent.
 #include "FilterTesting.h"
 #include "vtkGHBECVTPolycube.h"
 
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <vtkLoopSubdivisionFilter.h>
 #include <vtkStringArray.h>
 #include <vtkTransform.h>
 #include <vtkTransformPolyDataFilter.h>
@@ -75,12 +78,33 @@ int main(int argc, char* argv[])
         CHECK_EQUAL(value("FlippedTriangles"), 0);
         CHECK(reasons == nullptr || reasons->GetNumberOfValues() == 0);
         CHECK(value("NumberOfCorners") >= 8); // a polycube has at least a cube's corners
+        CHECK_EQUAL(value("SearchReach"), 1);
       }
       rotated += pose[0] == 0.0 ? 0 : 1;
     }
   }
   std::cout << valid << " of " << present << " models give a valid polycube, " << rotatedValid << " of " << rotated
             << " rotated copies\n";
+  if (std::ifstream(shared + "/bunny_igl.obj"))
+  {
+    vtkNew<vtkLoopSubdivisionFilter> subdivision;
+    subdivision->SetInputData(filtertesting::ReadSurface(shared + "/bunny_igl.obj"));
+    subdivision->SetNumberOfSubdivisions(1);
+    vtkNew<vtkGHBECVTPolycube> polycube;
+    polycube->SetInputConnection(subdivision->GetOutputPort());
+    const auto start = std::chrono::steady_clock::now();
+    polycube->Update();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    vtkFieldData* field = polycube->GetOutput(0)->GetFieldData();
+    auto value = [field](const char* name) { return static_cast<int>(field->GetArray(name)->GetTuple1(0)); };
+    std::printf("bunny_igl.obj Loop-subdivided once (%lld triangles): %d charts, %d corners, valid %d, %d flipped, "
+                "reach %d, %.1f s with the skeleton\n",
+      static_cast<long long>(polycube->GetOutput(0)->GetNumberOfCells()), value("NumberOfCharts"),
+      value("NumberOfCorners"), value("PolycubeValid"), value("FlippedTriangles"), value("SearchReach"), seconds);
+    CHECK_EQUAL(value("PolycubeValid"), 1);
+    CHECK_EQUAL(value("FlippedTriangles"), 0);
+    CHECK_EQUAL(value("SearchReach"), 2);
+  }
   if (present == 6)
   {
     CHECK(valid == 6);
