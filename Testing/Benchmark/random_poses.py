@@ -7,9 +7,10 @@ Each pose is the rotation drawn by numpy.random.default_rng(seed): a normal axis
         [--polycube] --seeds FIRST END MODEL...
 
 --polycube: vtkCurveSkeleton then vtkGHBECVTPolycube with their defaults (validity, charts, corners, which frames
-were kept, the polycube filter's seconds); otherwise polycubehex.mesh_surface with its defaults (the hex mesh's
-figures and the whole pipeline's seconds). Seeds FIRST to END − 1. A model that is not there is skipped with a
-message (the shared data live beside the project, in ../shared/data).
+were kept, the stages' reach, the polycube filter's seconds); otherwise polycubehex.mesh_surface with its defaults
+(the polycube's validity, corners and reach, the hex mesh's figures and the whole pipeline's seconds). Seeds FIRST to
+END − 1. A model that is not there is skipped with a message (the shared data live beside the project, in
+../shared/data).
 """
 
 import argparse
@@ -22,6 +23,11 @@ import polycubehex
 from polycubehex import io
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
+
+
+POLYCUBE_COLUMNS = ["valid", "charts", "corners", "frames", "reach", "polycube s"]
+PIPELINE_COLUMNS = ["valid", "corners", "reach", "hexes", "min SJ", "mean SJ", "Hausdorff / diagonal", "inverted",
+                    "grids", "total s", "error"]
 
 
 def random_pose(surface, seed):
@@ -57,14 +63,15 @@ def polycube_row(surface):
     seconds = time.perf_counter() - started
     field = polycube.GetOutput(0).GetFieldData()
     value = lambda name: int(field.GetArray(name).GetTuple1(0))
+    reach = field.GetArray("SearchReach")  # absent before session 20's library
     return ["yes" if value("PolycubeValid") else "no", value("NumberOfCharts"), value("NumberOfCorners"),
-            kept_frames(field), f"{seconds:.2f}"]
+            kept_frames(field), int(reach.GetTuple1(0)) if reach else "–", f"{seconds:.2f}"]
 
 
 def pipeline_row(surface):
     _, report = polycubehex.mesh_surface(surface)
     polycube, hexes = report["stages"]["polycube"], report.get("hex") or {}
-    row = ["yes" if polycube.get("valid") else "no", polycube.get("corners")]
+    row = ["yes" if polycube.get("valid") else "no", polycube.get("corners"), polycube.get("search_reach", "–")]
     if not hexes:
         return row + ["–"] * 6 + [f"{report['total_seconds']:.1f}", report.get("error") or ""]
     return row + [hexes["cells"], f"{hexes['min_scaled_jacobian']:.3f}", f"{hexes['mean_scaled_jacobian']:.3f}",
@@ -80,10 +87,9 @@ def main():
     arguments = parser.parse_args()
     text = {"model", "axis", "valid", "frames", "error"}
     if arguments.polycube:
-        columns = ["valid", "charts", "corners", "frames", "polycube s"]
+        columns = POLYCUBE_COLUMNS
     else:
-        columns = ["valid", "corners", "hexes", "min SJ", "mean SJ", "Hausdorff / diagonal", "inverted", "grids",
-                   "total s", "error"]
+        columns = PIPELINE_COLUMNS
     header = ["model", "seed", "axis", "angle"] + columns
     print("| " + " | ".join(header) + " |")
     print("|" + "".join("---|" if name in text else "---:|" for name in header))

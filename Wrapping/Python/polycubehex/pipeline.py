@@ -119,7 +119,8 @@ def mesh_surface(surface, cell_size=0.03, target_cells=0, pillowing=True, segmen
         stages["polycube"].update(charts=int(_field(labeled, "NumberOfCharts")),
                                   corners=int(_field(labeled, "NumberOfCorners")),
                                   valid=bool(_field(labeled, "PolycubeValid")),
-                                  flipped_triangles=int(_field(labeled, "FlippedTriangles")))
+                                  flipped_triangles=int(_field(labeled, "FlippedTriangles")),
+                                  search_reach=int(_field(labeled, "SearchReach")))
         if not stages["polycube"]["valid"]:
             reasons = labeled.GetFieldData().GetAbstractArray("InvalidReasons")
             why = "; ".join(reasons.GetValue(i) for i in range(reasons.GetNumberOfValues())) if reasons else ""
