@@ -30,8 +30,8 @@
  * Output port 0 "Labeled Surface": the input with cell data `PolycubeLabel` (0..5 = +X, −X, +Y, −Y, +Z, −Z, in the
  * polycube's own axes) and `ChartId`, point data `PolycubeCoordinates` and `IsCorner`, field data
  * `NumberOfCharts`, `NumberOfCorners`, `PolycubeValid`, `FlippedTriangles`, `InvalidReasons`, `Iterations`,
- * `UsedCurveSkeleton`, `PolycubeFrame`, `SearchReach`, `CVTNumberOfCharts`, `CVTNumberOfCorners` (before repair), `Seconds`
- * (labeling, repair, deformation).
+ * `UsedCurveSkeleton`, `PolycubeFrame`, `SearchReach`, `CVTNumberOfCharts`, `CVTNumberOfCorners` (before repair),
+ * `Seconds` (labeling, repair, deformation).
  * Output port 1 "Polycube": the same triangles at `PolycubeCoordinates`, with the same cell data.
  *
  * Preconditions: those of vtkCurveSkeleton (closed, manifold, one component; repaired or reported by the

@@ -384,8 +384,8 @@ void RelabelFoldRegions(const PassInput& in, PatchLayoutCache& layouts, PassStat
       }
       // Only around the region: elsewhere the surface is already unfolded, and solving it again would only
       // fold there what the patch stage unfolded before.
-      const DeformationAnchor anchor =
-        AnchorAwayFrom(in.Mesh, in.Topology, state.Labels, labels, state.Surface.Coordinates, RelabelRings * in.Reach());
+      const DeformationAnchor anchor = AnchorAwayFrom(
+        in.Mesh, in.Topology, state.Labels, labels, state.Surface.Coordinates, RelabelRings * in.Reach());
       const int hopeless = HopelessFlips(in, state);
       PolycubeSurface candidate =
         DeformToPolycube(in.Mesh, in.Topology, labels, in.LabelSpace, {}, &anchor, hopeless);
