@@ -14,6 +14,7 @@
 #include <chrono>
 #include <functional>
 #include <future>
+#include <limits>
 #include <map>
 #include <memory>
 
@@ -501,8 +502,12 @@ PolycubeResult ConstructPolycubeOn(const TriangleMesh& mesh, const SurfaceConnec
   }
   result.Valid = result.InvalidReasons.empty();
   result.SearchReach = in.Reach();
-  result.OutOfReach = !result.Valid && !hopeless && state.Check.Valid() && state.Surface.Solved &&
-    state.Surface.FlippedTriangles > std::min(patchable, RelabelableFlips(in));
+  if (!result.Valid && !hopeless && state.Check.Valid() && state.Surface.Solved)
+  {
+    result.Folds = state.Surface.FlippedTriangles > std::min(patchable, RelabelableFlips(in))
+      ? PolycubeResult::FoldReach::Beyond
+      : PolycubeResult::FoldReach::Within;
+  }
   ReportProgress(progress, 1.0);
   return result;
 }
@@ -579,32 +584,44 @@ private:
   double Done = 0.0;
 };
 
-// Which of a reach's attempts ran out of it.
-struct OutOfReach
+// What a reach's invalid attempts say of it: whether the one that came closest (the fewest folds) had its folds
+// beyond the reach, and whether the first passes' world-axes pass did.
+struct ReachOutcome
 {
-  bool Any = false;
-  bool WorldAxes = false; ///< the first passes' world-axes pass
+  int FewestFolds = std::numeric_limits<int>::max();
+  bool ClosestBeyond = false;
+  bool WorldAxesBeyond = false;
+  void Add(const PolycubeResult& attempt)
+  {
+    if (attempt.Folds != PolycubeResult::FoldReach::NotApplicable && attempt.FlippedTriangles < this->FewestFolds)
+    {
+      this->FewestFolds = attempt.FlippedTriangles;
+      this->ClosestBeyond = attempt.Folds == PolycubeResult::FoldReach::Beyond;
+    }
+  }
 };
 
 // The first passes: the skeleton's frames and world axes side by side (the skeleton's kept when both or neither
 // are valid), or world axes alone.
 PolycubeResult FirstPasses(const TriangleMesh& mesh, const SurfaceConnectivity& connectivity,
   const std::vector<Eigen::Matrix3d>& labelSpace, const std::vector<int>& segments,
-  const PolycubeParameters& parameters, const ProgressCallback& progress, bool& usedLabelSpace, OutOfReach& outOfReach)
+  const PolycubeParameters& parameters, const ProgressCallback& progress, bool& usedLabelSpace, ReachOutcome& outcome)
 {
   usedLabelSpace = !labelSpace.empty();
   if (labelSpace.empty())
   {
     PolycubeResult result = ConstructPolycubeOn(mesh, connectivity, labelSpace, segments, parameters, progress);
-    outOfReach.Any = outOfReach.WorldAxes = result.OutOfReach;
+    outcome.Add(result);
+    outcome.WorldAxesBeyond = result.Folds == PolycubeResult::FoldReach::Beyond;
     return result;
   }
   auto passes = SideBySide(
     [&](const ProgressCallback& r) { return ConstructPolycubeOn(mesh, connectivity, labelSpace, segments, parameters, r); },
     [&](const ProgressCallback& r) { return ConstructPolycubeOn(mesh, connectivity, {}, segments, parameters, r); },
     progress);
-  outOfReach.WorldAxes = passes.second.OutOfReach;
-  outOfReach.Any = passes.first.OutOfReach || passes.second.OutOfReach;
+  outcome.Add(passes.first);
+  outcome.Add(passes.second);
+  outcome.WorldAxesBeyond = passes.second.Folds == PolycubeResult::FoldReach::Beyond;
   if (!passes.first.Valid && passes.second.Valid)
   {
     usedLabelSpace = false;
@@ -614,11 +631,10 @@ PolycubeResult FirstPasses(const TriangleMesh& mesh, const SurfaceConnectivity& 
 }
 
 // HBECVT in the surface's own poses (`poses`, rotations of the input), two at a time (SideBySide): the first
-// valid one in the list's order is kept, as if they ran one after the other. `outOfReach`: whether a pose ran out
-// of reach.
+// valid one in the list's order is kept, as if they ran one after the other.
 PolycubeResult InPoses(const TriangleMesh& mesh, const SurfaceConnectivity& connectivity,
   const std::vector<Eigen::Matrix3d>& poses, const std::vector<int>& segments, const PolycubeParameters& parameters,
-  const ProgressCallback& progress, bool& outOfReach)
+  const ProgressCallback& progress, ReachOutcome& outcome)
 {
   auto inPose = [&](size_t k, const ProgressCallback& report) {
     TriangleMesh posed = mesh;
@@ -631,7 +647,6 @@ PolycubeResult InPoses(const TriangleMesh& mesh, const SurfaceConnectivity& conn
     attempt.Frame = poses[k];
     return attempt;
   };
-  outOfReach = false;
   for (size_t k = 0; k < poses.size(); k += 2)
   {
     const ProgressCallback report = [&](double f) { ReportProgress(progress, (k + 2 * f) / poses.size()); };
@@ -641,7 +656,7 @@ PolycubeResult InPoses(const TriangleMesh& mesh, const SurfaceConnectivity& conn
       : std::make_pair(inPose(k, report), PolycubeResult());
     for (PolycubeResult* candidate : { &attempts.first, &attempts.second })
     {
-      outOfReach = outOfReach || candidate->OutOfReach;
+      outcome.Add(*candidate);
       if (candidate->Valid)
       {
         return std::move(*candidate);
@@ -687,10 +702,10 @@ PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std
     PolycubeParameters reaching = parameters;
     reaching.SearchReach = reach;
     const bool last = 2 * reach > MaxReachFactor * firstReach;
-    OutOfReach outOfReach;
+    ReachOutcome outcome;
     bool used = false;
     PolycubeResult result =
-      FirstPasses(mesh, connectivity, labelSpace, segments, reaching, shares.Take(0.5), used, outOfReach);
+      FirstPasses(mesh, connectivity, labelSpace, segments, reaching, shares.Take(0.5), used, outcome);
     if (result.Valid)
     {
       usedLabelSpace = used;
@@ -706,20 +721,21 @@ PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std
     // within it, or at the last reach. At the first they always are: a pass can run out of reach for its pose's
     // labeling as well as for the mesh's resolution (fertility turned by 117°: 375 folds left at every reach in
     // world axes, valid in a fallback pose).
-    if (reach == firstReach || !outOfReach.WorldAxes || last)
+    if (reach == firstReach || !outcome.WorldAxesBeyond || last)
     {
       ensurePoses();
-      bool posesOutOfReach = false;
-      result = InPoses(mesh, connectivity, poses, segments, reaching, shares.Take(0.5), posesOutOfReach);
+      result = InPoses(mesh, connectivity, poses, segments, reaching, shares.Take(0.5), outcome);
       if (result.Valid)
       {
         usedLabelSpace = false;
         ReportProgress(progress, 1.0);
         return result;
       }
-      outOfReach.Any = outOfReach.Any || posesOutOfReach;
     }
-    if (!outOfReach.Any)
+    // More reach only where the reach was what stopped the attempt that came closest: fertility decimated to
+    // 6616 triangles comes within 49 folds in a pose, all of them within the trials' reach, and fails the same
+    // way at any reach.
+    if (!outcome.ClosestBeyond)
     {
       break;
     }

@@ -21,8 +21,9 @@
  * fold spans more rings and more triangles, and stays out of their reach (the bunny Loop-subdivided once: 295
  * triangles left folded after the patch stage, more than the trials take). With SearchReach = r the relabel
  * rounds move the fold front up to r rings per round, the patches reach 5r rings, the trials re-solve within 4r
- * rings and take up to 120 r² folds. A pass that ends invalid with a valid labeling but more folds than its
- * stages took on (more than the patch stage's 2%, or than the trials' 120 r²) says so in OutOfReach.
+ * rings and take up to 120 r² folds. A pass that ends invalid with a valid labeling says in Folds whether its
+ * stages took on all the folds left (Within) or more were left than they take on (Beyond: more than the patch
+ * stage's 2%, or than the trials' 120 r²).
  *
  * With pre-segments, each segment is labelled by its own CVT (boundary term inside the segment only) and the
  * labels are joined before the repair.
@@ -71,8 +72,15 @@ struct PolycubeResult
   int CVTCorners = 0; ///< corners of the CVT labeling, before the repair
   bool Valid = false;
   int SearchReach = 1; ///< the reach of the stages that made this result
-  /// Invalid with a valid labeling, but with more folds left than the stages took on: more reach may help.
-  bool OutOfReach = false;
+  /// For an invalid result with a valid labeling whose first fit was not beyond repair: whether the stages took
+  /// on all the folds left and failed (Within), or more were left than they take on (Beyond: more reach may help).
+  enum class FoldReach
+  {
+    NotApplicable,
+    Within,
+    Beyond
+  };
+  FoldReach Folds = FoldReach::NotApplicable;
   std::vector<std::string> InvalidReasons;
   double LabelingSeconds = 0.0, RepairSeconds = 0.0, DeformationSeconds = 0.0;
 };
@@ -95,10 +103,10 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
  * threads, the first valid one in that order kept (with its Frame), as if they ran one after the other. Validity
  * turns on small changes of pose (fertility: valid in 7 of 12 poses within 5° of its given one), so a few nearby
  * poses are cheap restarts. `usedLabelSpace` says whether the skeleton's result was kept.
- * When neither the first passes nor the poses give a valid polycube and one of them ran out of reach
- * (OutOfReach), all of it is tried again with twice the SearchReach, up to four times the given one: the first
- * passes, then the poses, skipped when the world-axes pass ran out of reach again (the poses are world-axes
- * passes too) except at the last reach. The first valid result is kept (its SearchReach says which); when none
+ * When neither the first passes nor the poses give a valid polycube and the attempt that came closest (the
+ * fewest folds among those with Folds set) had its folds Beyond reach, all of it is tried again with twice the
+ * SearchReach, up to four times the given one: the first passes, then the poses, skipped when the world-axes
+ * pass is Beyond reach again (the poses are world-axes passes too) except at the last reach. The first valid result is kept (its SearchReach says which); when none
  * is, the result of the first passes at the given reach. At the given reach the poses always follow the first
  * passes: a pass can also run out of reach for its pose's labeling rather than the mesh's resolution (fertility
  * turned by 117°: 375 folds left in world axes at every reach, valid in a fallback pose).
