@@ -50,6 +50,7 @@ class GHBECVTPolycubeFromPython(unittest.TestCase):
         # Valid in the skeleton's frames: the polycube's axes are the input's (PolycubeFrame, row-major).
         frame = vtk_to_numpy(field.GetArray("PolycubeFrame"))
         np.testing.assert_array_equal(frame, np.eye(3).ravel())
+        self.assertEqual(field.GetArray("SearchReach").GetValue(0), 1)  # at the stages' first reach
 
     def test_defaults(self):
         f = polycubehex.vtkGHBECVTPolycube()
@@ -57,6 +58,9 @@ class GHBECVTPolycubeFromPython(unittest.TestCase):
         self.assertFalse(f.GetUsePreSegmentation())
         self.assertEqual(f.GetRingSize(), 2)
         self.assertEqual(f.GetTolerance(), 1e-4)
+        self.assertEqual(f.GetSearchReach(), 1)
+        f.SetSearchReach(0)  # clamped: the reach is at least the stages' own rings
+        self.assertEqual(f.GetSearchReach(), 1)
         self.assertEqual(f.GetNumberOfInputPorts(), 2)
         self.assertEqual(f.GetNumberOfOutputPorts(), 2)
 
