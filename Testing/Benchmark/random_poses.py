@@ -30,6 +30,25 @@ PIPELINE_COLUMNS = ["valid", "corners", "reach", "hexes", "min SJ", "mean SJ", "
                     "grids", "total s", "error"]
 
 
+def print_header(header, text_columns):
+    """A markdown table's header; the columns not in text_columns are right-aligned."""
+    print("| " + " | ".join(header) + " |")
+    print("|" + "".join("---|" if name in text_columns else "---:|" for name in header))
+
+
+def print_row(cells):
+    print("| " + " | ".join(str(c) for c in cells) + " |", flush=True)
+
+
+def read_models(paths):
+    """(path, surface) for each path that is there; the others are skipped with a message."""
+    for path in paths:
+        if not os.path.exists(path):
+            print(f"skipped {path}: no such file (the shared data live in ../shared/data)", file=sys.stderr)
+            continue
+        yield path, io.read_surface(path)
+
+
 def random_pose(surface, seed):
     """The surface turned by seed's rotation; returns (surface, axis, angle in degrees)."""
     rng = np.random.default_rng(seed)
@@ -90,19 +109,13 @@ def main():
         columns = POLYCUBE_COLUMNS
     else:
         columns = PIPELINE_COLUMNS
-    header = ["model", "seed", "axis", "angle"] + columns
-    print("| " + " | ".join(header) + " |")
-    print("|" + "".join("---|" if name in text else "---:|" for name in header))
-    for path in arguments.models:
-        if not os.path.exists(path):
-            print(f"skipped {path}: no such file (the shared data live in ../shared/data)", file=sys.stderr)
-            continue
-        surface = io.read_surface(path)
+    print_header(["model", "seed", "axis", "angle"] + columns, text)
+    for path, surface in read_models(arguments.models):
         for seed in range(*arguments.seeds):
             posed, axis, angle = random_pose(surface, seed)
             row = polycube_row(posed) if arguments.polycube else pipeline_row(posed)
             cells = [os.path.basename(path), seed, "(" + ", ".join(f"{c:.2f}" for c in axis) + ")", f"{angle:.1f}°"]
-            print("| " + " | ".join(str(c) for c in cells + row) + " |", flush=True)
+            print_row(cells + row)
 
 
 if __name__ == "__main__":

@@ -13,14 +13,11 @@ with a message (the shared data live beside the project, in ../shared/data).
 
 import argparse
 import os
-import sys
-import time
 
-import polycubehex
-from polycubehex import io
 from vtkmodules.vtkFiltersModeling import vtkLoopSubdivisionFilter
 
-from random_poses import PIPELINE_COLUMNS, POLYCUBE_COLUMNS, pipeline_row, polycube_row
+from random_poses import PIPELINE_COLUMNS, POLYCUBE_COLUMNS, pipeline_row, polycube_row, print_header, print_row, \
+    read_models
 
 
 def subdivided(surface, level):
@@ -40,20 +37,13 @@ def main():
                         metavar="L,L,...", help="Loop subdivision levels (default 0,1)")
     parser.add_argument("models", nargs="+", help="closed triangle surfaces (.obj, .vtp, ...)")
     arguments = parser.parse_args()
-    text = {"model", "valid", "frames", "error"}
-    header = ["model", "level", "triangles"] + (POLYCUBE_COLUMNS if arguments.polycube else PIPELINE_COLUMNS)
-    print("| " + " | ".join(header) + " |")
-    print("|" + "".join("---|" if name in text else "---:|" for name in header))
-    for path in arguments.models:
-        if not os.path.exists(path):
-            print(f"skipped {path}: no such file (the shared data live in ../shared/data)", file=sys.stderr)
-            continue
-        surface = io.read_surface(path)
+    columns = POLYCUBE_COLUMNS if arguments.polycube else PIPELINE_COLUMNS
+    print_header(["model", "level", "triangles"] + columns, {"model", "valid", "frames", "error"})
+    for path, surface in read_models(arguments.models):
         for level in arguments.levels:
             fine = subdivided(surface, level)
             row = polycube_row(fine) if arguments.polycube else pipeline_row(fine)
-            cells = [os.path.basename(path), level, fine.GetNumberOfCells()]
-            print("| " + " | ".join(str(c) for c in cells + row) + " |", flush=True)
+            print_row([os.path.basename(path), level, fine.GetNumberOfCells()] + row)
 
 
 if __name__ == "__main__":

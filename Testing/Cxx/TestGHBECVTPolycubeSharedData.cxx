@@ -21,6 +21,33 @@
 #include <chrono>
 #include <cstdio>
 
+namespace
+{
+// vtkGHBECVTPolycube with its defaults on what `input` makes: its Labeled Surface, and the seconds it took.
+struct PolycubeRun
+{
+  vtkSmartPointer<vtkPolyData> Labeled;
+  double Seconds = 0.0;
+  int Value(const char* name) const
+  {
+    return static_cast<int>(this->Labeled->GetFieldData()->GetArray(name)->GetTuple1(0));
+  }
+};
+
+PolycubeRun RunPolycube(vtkAlgorithm* input)
+{
+  vtkNew<vtkGHBECVTPolycube> polycube;
+  polycube->SetInputConnection(input->GetOutputPort());
+  input->Update();
+  const auto start = std::chrono::steady_clock::now();
+  polycube->Update();
+  PolycubeRun run;
+  run.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.Labeled = polycube->GetOutput(0);
+  return run;
+}
+} // namespace
+
 int main(int argc, char* argv[])
 {
   const std::string shared = filtertesting::SharedDataOrSkip(argc, argv);
@@ -51,14 +78,9 @@ int main(int argc, char* argv[])
       vtkNew<vtkTransformPolyDataFilter> posed;
       posed->SetInputData(surface);
       posed->SetTransform(rotation);
-      posed->Update();
-      vtkNew<vtkGHBECVTPolycube> polycube;
-      polycube->SetInputData(posed->GetOutput());
-      const auto start = std::chrono::steady_clock::now();
-      polycube->Update();
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      vtkFieldData* field = polycube->GetOutput(0)->GetFieldData();
-      auto value = [field](const char* name) { return static_cast<int>(field->GetArray(name)->GetTuple1(0)); };
+      const PolycubeRun run = RunPolycube(posed);
+      vtkFieldData* field = run.Labeled->GetFieldData();
+      auto value = [&run](const char* name) { return run.Value(name); };
       std::string why;
       auto* reasons = vtkStringArray::SafeDownCast(field->GetAbstractArray("InvalidReasons"));
       for (vtkIdType i = 0; reasons && i < reasons->GetNumberOfValues(); ++i)
@@ -70,7 +92,7 @@ int main(int argc, char* argv[])
       const bool ownPose = frame->GetTuple1(0) != 1.0 || frame->GetTuple1(4) != 1.0 || frame->GetTuple1(8) != 1.0;
       std::printf("%s rotated %.0f°: %d charts, %d corners, valid %d, %d flipped, %s, %.1f s%s%s\n", model, pose[0],
         value("NumberOfCharts"), value("NumberOfCorners"), value("PolycubeValid"), value("FlippedTriangles"),
-        value("UsedCurveSkeleton") ? "skeleton frames" : (ownPose ? "cube-aligned pose" : "world axes"), seconds,
+        value("UsedCurveSkeleton") ? "skeleton frames" : (ownPose ? "cube-aligned pose" : "world axes"), run.Seconds,
         why.empty() ? "" : ": ", why.c_str());
       if (value("PolycubeValid") == 1)
       {
@@ -90,20 +112,15 @@ int main(int argc, char* argv[])
     vtkNew<vtkLoopSubdivisionFilter> subdivision;
     subdivision->SetInputData(filtertesting::ReadSurface(shared + "/bunny_igl.obj"));
     subdivision->SetNumberOfSubdivisions(1);
-    vtkNew<vtkGHBECVTPolycube> polycube;
-    polycube->SetInputConnection(subdivision->GetOutputPort());
-    const auto start = std::chrono::steady_clock::now();
-    polycube->Update();
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    vtkFieldData* field = polycube->GetOutput(0)->GetFieldData();
-    auto value = [field](const char* name) { return static_cast<int>(field->GetArray(name)->GetTuple1(0)); };
+    const PolycubeRun run = RunPolycube(subdivision);
     std::printf("bunny_igl.obj Loop-subdivided once (%lld triangles): %d charts, %d corners, valid %d, %d flipped, "
                 "reach %d, %.1f s with the skeleton\n",
-      static_cast<long long>(polycube->GetOutput(0)->GetNumberOfCells()), value("NumberOfCharts"),
-      value("NumberOfCorners"), value("PolycubeValid"), value("FlippedTriangles"), value("SearchReach"), seconds);
-    CHECK_EQUAL(value("PolycubeValid"), 1);
-    CHECK_EQUAL(value("FlippedTriangles"), 0);
-    CHECK_EQUAL(value("SearchReach"), 2);
+      static_cast<long long>(run.Labeled->GetNumberOfCells()), run.Value("NumberOfCharts"),
+      run.Value("NumberOfCorners"), run.Value("PolycubeValid"), run.Value("FlippedTriangles"),
+      run.Value("SearchReach"), run.Seconds);
+    CHECK_EQUAL(run.Value("PolycubeValid"), 1);
+    CHECK_EQUAL(run.Value("FlippedTriangles"), 0);
+    CHECK_EQUAL(run.Value("SearchReach"), 2);
   }
   if (present == 6)
   {
