@@ -23,9 +23,10 @@
  *
  * The relabel and untangling stages reach a number of vertex rings around the folds, so on a finer mesh of the
  * same shape the same fold can lie beyond them (the bunny Loop-subdivided once). When neither the passes nor
- * the poses give a valid polycube and one of them ended with more folds than those stages take on, the passes
- * (and the poses, unless the world-axes pass ran out of reach again) are tried again with twice the reach, up
- * to four times SearchReach; field data `SearchReach` is the reach of the kept result.
+ * the poses give a valid polycube and the attempt that came closest (the fewest folds) ended with more folds
+ * than those stages take on, the passes (and the poses, unless the world-axes pass is beyond reach again) are
+ * tried again with twice the reach, up to four times SearchReach; field data `SearchReach` is the reach of the
+ * kept result.
  *
  * Output port 0 "Labeled Surface": the input with cell data `PolycubeLabel` (0..5 = +X, −X, +Y, −Y, +Z, −Z, in the
  * polycube's own axes) and `ChartId`, point data `PolycubeCoordinates` and `IsCorner`, field data
@@ -110,8 +111,9 @@ public:
   /**
    * The reach the relabel and untangling stages start with, in multiples of their vertex rings (the relabel
    * rounds move the fold front SearchReach rings a round, the patches reach 5 · SearchReach rings, the trials
-   * re-solve within 4 · SearchReach rings and take up to 120 · SearchReach² folds). Doubled up to four times
-   * when the folds stay out of reach. Default 1; 2 or 4 skip the first attempts on a mesh known to be fine.
+   * re-solve within 4 · SearchReach rings and take up to 120 · SearchReach² folds). Doubled, up to four times
+   * this value, while the closest attempt's folds stay beyond reach. Default 1; 2 or 4 skip the first attempts
+   * on a mesh known to be fine.
    */
   vtkSetClampMacro(SearchReach, int, 1, 64);
   vtkGetMacro(SearchReach, int);

@@ -86,7 +86,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="SearchReach" command="SetSearchReach" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="64"/>
-        <Documentation>The reach the relabel and untangling stages start with, in multiples of their vertex rings: the relabel rounds move the fold front this many rings a round, the patches reach 5 times it, the trials re-solve within 4 times it and take up to 120 times its square folds. On a finer mesh the same fold spans more rings, so when the passes end with more folds than those stages take on, everything is tried again with twice the reach, up to four times this value; field data SearchReach says which reach the result came from. 2 or 4 skip the first attempts on a mesh known to be fine.</Documentation>
+        <Documentation>The reach the relabel and untangling stages start with, in multiples of their vertex rings: the relabel rounds move the fold front this many rings a round, the patches reach 5 times it, the trials re-solve within 4 times it and take up to 120 times its square folds. On a finer mesh the same fold spans more rings, so when no pass or pose is valid and the one that came closest (the fewest folds) ended with more folds than those stages take on, everything is tried again with twice the reach, up to four times this value; field data SearchReach says which reach the result came from. 2 or 4 skip the first attempts on a mesh known to be fine.</Documentation>
       </IntVectorProperty>
 
       <PropertyGroup label="Frames">
