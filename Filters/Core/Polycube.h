@@ -106,10 +106,12 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
  * When neither the first passes nor the poses give a valid polycube and the attempt that came closest (the
  * fewest folds among those with Folds set) had its folds Beyond reach, all of it is tried again with twice the
  * SearchReach, up to four times the given one: the first passes, then the poses, skipped when the world-axes
- * pass is Beyond reach again (the poses are world-axes passes too) except at the last reach. The first valid result is kept (its SearchReach says which); when none
- * is, the result of the first passes at the given reach. At the given reach the poses always follow the first
- * passes: a pass can also run out of reach for its pose's labeling rather than the mesh's resolution (fertility
- * turned by 117°: 375 folds left in world axes at every reach, valid in a fallback pose).
+ * pass is Beyond reach again (the poses are world-axes passes too) except at the last reach. The first valid
+ * result is kept (its SearchReach says which); when none is, the result of the first passes at the given reach.
+ * At the given reach the poses always follow the first passes: a pass can also end Beyond reach for its pose's
+ * labeling rather than the mesh's resolution (fertility turned by 117°: 375 folds left in world axes at every
+ * reach, valid in a fallback pose). Where the closest attempt failed Within reach, more reach is not tried
+ * (fertility decimated by half: 49 folds in a pose, invalid at every reach).
  * Progress is reported from the calling thread only, monotonically; every attempt takes half of what is left.
  * `topology`, when given, is MeshTopology(mesh), which is then not built again.
  */
