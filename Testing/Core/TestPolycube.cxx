@@ -2,7 +2,8 @@
 // each get a label-space frame of their own at random, labels and edge targets fit together nowhere, and the first
 // fit flips about half the triangles (2650 of 5120): the result is invalid, and its reasons say that the fit was
 // beyond repair, with a count above twelve times what the patch stage takes. The same sphere in its own frame
-// gives a valid polycube: a box, 6 charts and 8 corners.
+// gives a valid polycube: a box, 6 charts and 8 corners, at any reach of the stages. A pass stopped after its
+// first fit says nothing of the reach (Folds not applicable): more reach cannot change a first fit.
 #include "Polycube.h"
 #include "TestHarness.h"
 #include "TestMeshes.h"
@@ -22,6 +23,14 @@ int main()
   CHECK(plain.Valid);
   CHECK_EQUAL(plain.NumberOfCharts, 6);
   CHECK_EQUAL(plain.NumberOfCorners, 8);
+  CHECK_EQUAL(plain.SearchReach, 1);
+  CHECK(plain.Folds == PolycubeResult::FoldReach::NotApplicable);
+  PolycubeParameters reaching;
+  reaching.SearchReach = 3;
+  const PolycubeResult far = ConstructPolycube(sphere, {}, {}, reaching);
+  CHECK(far.Valid);
+  CHECK_EQUAL(far.NumberOfCorners, 8);
+  CHECK_EQUAL(far.SearchReach, 3);
 
   // Every triangle in a frame of its own, at random: label space no longer fits together anywhere.
   std::mt19937 random(3);
@@ -44,5 +53,6 @@ int main()
     named = named || reason.find("the first polycube fit flipped " + std::to_string(folded.FlippedTriangles)) == 0;
   }
   CHECK(named);
+  CHECK(folded.Folds == PolycubeResult::FoldReach::NotApplicable);
   return testharness::Finish("TestPolycube");
 }
