@@ -2,7 +2,7 @@
 // each get a label-space frame of their own at random, labels and edge targets fit together nowhere, and the first
 // fit flips about half the triangles (2650 of 5120): the result is invalid, and its reasons say that the fit was
 // beyond repair, with a count above twelve times what the patch stage takes. The same sphere in its own frame
-// gives a valid polycube: a box, 6 charts and 8 corners, at any reach of the stages. A pass stopped after its
+// gives a valid polycube: a box, 6 charts and 8 corners, at the stages' reach 1 and 3. A pass stopped after its
 // first fit says nothing of the reach (Folds not applicable): more reach cannot change a first fit.
 #include "Polycube.h"
 #include "TestHarness.h"
