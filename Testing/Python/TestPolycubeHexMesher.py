@@ -61,6 +61,7 @@ class MeshSurface(unittest.TestCase):
         stages = self.report["stages"]
         self.assertEqual((stages["polycube"]["charts"], stages["polycube"]["corners"]), (6, 8))  # one bent box
         self.assertTrue(stages["polycube"]["valid"])
+        self.assertEqual(stages["polycube"]["search_reach"], 1)  # the stages' first reach takes the parabola's folds
         self.assertGreater(stages["skeleton"]["nodes"], 0)
         self.assertEqual(stages["segmentation"]["segments"], 0)  # valid without it: not run ("auto")
         self.assertLessEqual(sum(s["seconds"] for s in stages.values()), self.report["total_seconds"])
@@ -104,7 +105,8 @@ class Command(unittest.TestCase):
                 for key in ("file", "vertices", "triangles", "bbox_diagonal"):
                     self.assertIn(key, report["input"])
                 for stage, keys in (("segmentation", ("seconds", "segments")), ("skeleton", ("seconds", "nodes")),
-                                    ("polycube", ("seconds", "charts", "corners", "valid")), ("hex", ("seconds",))):
+                                    ("polycube", ("seconds", "charts", "corners", "valid", "search_reach")),
+                                    ("hex", ("seconds",))):
                     for key in keys:
                         self.assertIn(key, report["stages"][stage])
                 cells, points = self.read_back(output)

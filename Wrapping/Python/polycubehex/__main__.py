@@ -147,7 +147,9 @@ def mesh_command(args):
         print(f"segmentation {stages['segmentation']['segments']} SLO segments, "
               f"{'used' if stages['segmentation']['used'] else 'not used'}, {stages['segmentation']['seconds']:.2f} s")
     print(f"skeleton     {stages['skeleton']['nodes']} nodes, {stages['skeleton']['seconds']:.2f} s")
-    print(f"polycube     {polycube['charts']} charts, {polycube['corners']} corners, valid, {polycube['seconds']:.2f} s")
+    reach = f" at reach {polycube['search_reach']}" if polycube["search_reach"] > 1 else ""
+    print(f"polycube     {polycube['charts']} charts, {polycube['corners']} corners, valid{reach}, "
+          f"{polycube['seconds']:.2f} s")
     print(f"hex mesh     {hexes['cells']} hexes, scaled Jacobian min {hexes['min_scaled_jacobian']:.3f} "
           f"mean {hexes['mean_scaled_jacobian']:.3f}, {hexes['inverted']} inverted, Hausdorff "
           f"{100 * hexes['hausdorff_relative']:.2f}% of the diagonal, {stages['hex']['seconds']:.2f} s")
