@@ -40,12 +40,13 @@ int Field(vtkPolyData* data, const char* name)
   return a ? static_cast<int>(a->GetTuple1(0)) : -1;
 }
 
-Polycube Build(vtkPolyData* input, bool skeleton, double lambda = 0.4)
+Polycube Build(vtkPolyData* input, bool skeleton, double lambda = 0.4, int searchReach = 1)
 {
   vtkNew<vtkGHBECVTPolycube> filter;
   filter->SetInputData(input);
   filter->SetUseCurveSkeleton(skeleton);
   filter->SetLambda(lambda);
+  filter->SetSearchReach(searchReach);
   filter->Update();
   Polycube p;
   p.Labeled = filter->GetOutput(0);
@@ -104,6 +105,20 @@ bool IsSingleBox(vtkPolyData* surface)
     }
   }
   return true;
+}
+
+// The same points, to the bit.
+bool SamePoints(vtkPolyData* a, vtkPolyData* b)
+{
+  bool same = a->GetNumberOfPoints() == b->GetNumberOfPoints();
+  for (vtkIdType p = 0; same && p < a->GetNumberOfPoints(); ++p)
+  {
+    double x[3], y[3];
+    a->GetPoint(p, x);
+    b->GetPoint(p, y);
+    same = x[0] == y[0] && x[1] == y[1] && x[2] == y[2];
+  }
+  return same;
 }
 
 void Expect(const Polycube& p, const std::string& what, int charts, int corners)
@@ -188,46 +203,26 @@ void TestFineMesh(const std::string& data)
   // more than the trials take on, and the surface's own poses would not change that. With twice the reach the
   // first pass is valid, in the input's axes. Starting at reach 2 gives the same polycube to the bit.
   auto tubes = filtertesting::ReadSurface(data + "/y_tubes.vtp");
-  vtkNew<vtkGHBECVTPolycube> coarse;
-  coarse->SetInputData(tubes);
-  coarse->UseCurveSkeletonOff();
-  coarse->Update();
-  CHECK_EQUAL(Field(coarse->GetOutput(0), "PolycubeValid"), 1);
-  CHECK_EQUAL(Field(coarse->GetOutput(0), "SearchReach"), 1);
+  const Polycube coarse = Build(tubes, false);
+  CHECK_EQUAL(coarse.Valid, 1);
+  CHECK_EQUAL(Field(coarse.Labeled, "SearchReach"), 1);
   vtkNew<vtkLoopSubdivisionFilter> subdivision;
   subdivision->SetInputData(tubes);
   subdivision->SetNumberOfSubdivisions(2);
   subdivision->Update();
   vtkPolyData* fine = subdivision->GetOutput();
   CHECK_EQUAL(fine->GetNumberOfCells(), 16 * tubes->GetNumberOfCells());
-  std::vector<int> labels[2];
-  std::vector<double> coordinates[2];
+  Polycube results[2];
   for (int start : { 1, 2 })
   {
-    vtkNew<vtkGHBECVTPolycube> filter;
-    filter->SetInputData(fine);
-    filter->UseCurveSkeletonOff();
-    filter->SetSearchReach(start);
-    filter->Update();
-    const Polycube p{ Field(filter->GetOutput(0), "NumberOfCharts"), Field(filter->GetOutput(0), "NumberOfCorners"),
-      Field(filter->GetOutput(0), "PolycubeValid"), Field(filter->GetOutput(0), "FlippedTriangles") };
+    const Polycube& p = results[start - 1] = Build(fine, false, 0.4, start);
     Expect(p, "y_tubes Loop-subdivided twice, HBECVT, starting at reach " + std::to_string(start), 8, 12);
-    CHECK_EQUAL(Field(filter->GetOutput(0), "SearchReach"), 2);
-    vtkDataArray* frame = filter->GetOutput(0)->GetFieldData()->GetArray("PolycubeFrame");
+    CHECK_EQUAL(Field(p.Labeled, "SearchReach"), 2);
+    vtkDataArray* frame = p.Labeled->GetFieldData()->GetArray("PolycubeFrame");
     CHECK(frame->GetTuple1(0) == 1.0 && frame->GetTuple1(4) == 1.0 && frame->GetTuple1(8) == 1.0);
-    vtkDataArray* label = filter->GetOutput(0)->GetCellData()->GetArray("PolycubeLabel");
-    vtkDataArray* position = filter->GetOutput(0)->GetPointData()->GetArray("PolycubeCoordinates");
-    for (vtkIdType t = 0; t < label->GetNumberOfTuples(); ++t)
-    {
-      labels[start - 1].push_back(static_cast<int>(label->GetTuple1(t)));
-    }
-    for (vtkIdType i = 0; i < position->GetNumberOfValues(); ++i)
-    {
-      coordinates[start - 1].push_back(position->GetComponent(i / 3, static_cast<int>(i % 3)));
-    }
   }
-  CHECK(labels[0] == labels[1]);
-  CHECK(coordinates[0] == coordinates[1]);
+  CHECK(results[0].Labels == results[1].Labels);
+  CHECK(SamePoints(results[0].Surface, results[1].Surface));
 }
 
 double LabelBoundaryLength(const Polycube& p)
@@ -298,15 +293,7 @@ void TestDeterminismAndErrors(const std::string& data)
   auto tJunction = filtertesting::ReadSurface(data + "/t_junction.vtp");
   const Polycube once = Build(tJunction, true), again = Build(tJunction, true);
   CHECK(once.Labels == again.Labels);
-  bool same = once.Surface->GetNumberOfPoints() == again.Surface->GetNumberOfPoints();
-  for (vtkIdType p = 0; same && p < once.Surface->GetNumberOfPoints(); ++p)
-  {
-    double a[3], b[3];
-    once.Surface->GetPoint(p, a);
-    again.Surface->GetPoint(p, b);
-    same = a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
-  }
-  CHECK(same);
+  CHECK(SamePoints(once.Surface, again.Surface));
 
   // A surface on input port 1 is not a skeleton.
   vtkNew<vtkSphereSource> sphere;
