@@ -197,6 +197,7 @@ int vtkGHBECVTPolycube::RequestData(
   parameters.MinimumChartArea = this->MinimumChartArea;
   parameters.MaxRepairIterations = this->MaxRepairIterations;
   parameters.SearchReach = this->SearchReach;
+  parameters.SmoothingIterations = this->SmoothingIterations;
   polycubehex::PolycubeResult result;
   bool usedSkeleton = false;
   try
@@ -224,6 +225,7 @@ int vtkGHBECVTPolycube::RequestData(
   polycubehex::AddFieldValue(field, "Iterations", result.Iterations);
   polycubehex::AddFieldValue(field, "UsedCurveSkeleton", usedSkeleton ? 1 : 0);
   polycubehex::AddFieldValue(field, "SearchReach", result.SearchReach);
+  polycubehex::AddFieldValue(field, "SmoothingIterations", result.SmoothingIterations);
   std::vector<double> frame; // row-major: the polycube's axes in the input's coordinates
   for (int i = 0; i < 3; ++i)
   {
@@ -283,4 +285,5 @@ void vtkGHBECVTPolycube::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumChartArea: " << this->MinimumChartArea << "\n";
   os << indent << "MaxRepairIterations: " << this->MaxRepairIterations << "\n";
   os << indent << "SearchReach: " << this->SearchReach << "\n";
+  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
 }

@@ -88,6 +88,10 @@
         <IntRangeDomain name="range" min="1" max="64"/>
         <Documentation>The reach the relabel and untangling stages start with, in multiples of their vertex rings: the relabel rounds move the fold front this many rings a round, the patches reach 5 times it, the trials re-solve within 4 times it and take up to 120 times its square folds. On a finer mesh the same fold spans more rings, so when no pass or pose is valid and the one that came closest (the fewest folds) ended with more folds than those stages take on, everything is tried again with twice the reach, up to four times this value; field data SearchReach says which reach the result came from. 2 or 4 skip the first attempts on a mesh known to be fine.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SmoothingIterations" command="SetSmoothingIterations" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>The iterations of Taubin's lambda|mu smoothing applied to the copy of the surface that the polycube is first built on (0: the input itself). When no pass, pose or reach gives a valid polycube, the filter goes on with copies smoothed by 10, 30 and 90 iterations (those above this value): noise of half an edge length tilts the normals enough to shred the labeling. The copies have the input's triangles, so their polycube is a polycube of the input, whose points the outputs keep; field data SmoothingIterations says which copy made the result. A few iterations (10) give a noisy scan a polycube with fewer corners than its raw normals do.</Documentation>
+      </IntVectorProperty>
 
       <PropertyGroup label="Frames">
         <Property name="Skeleton"/>
@@ -104,6 +108,7 @@
         <Property name="MinimumChartArea"/>
         <Property name="MaxRepairIterations"/>
         <Property name="SearchReach"/>
+        <Property name="SmoothingIterations"/>
       </PropertyGroup>
 
       <OutputPort name="Labeled Surface" index="0" id="port0"/>

@@ -40,6 +40,7 @@ add_library(PolycubeHexCore STATIC
   SpectralEmbedding.cxx
   SurfaceCheck.cxx
   SurfaceProjection.cxx
+  SurfaceSmoothing.cxx
   TriangleMesh.cxx)
 set_target_properties(PolycubeHexCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(PolycubeHexCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")

@@ -8,6 +8,7 @@
 #include "PolycubeLabeling.h"
 #include "PolycubeUntangling.h"
 #include "SegmentConnectivity.h"
+#include "SurfaceSmoothing.h"
 
 #include <algorithm>
 #include <atomic>
@@ -45,6 +46,11 @@ constexpr int RelabelRings = 4;
 // The fallback doubles the stages' reach (Polycube.h) up to this many times the given one: enough for the bunny
 // Loop-subdivided twice (111,456 triangles, valid at reach 4).
 constexpr int MaxReachFactor = 4;
+// When no reach gives a valid polycube, the surface smoothed by these many λ|μ iterations (those above the
+// given SmoothingIterations), in this order: measured on the six shared models with normal noise of 0.5 of the
+// mean edge length, five of which no pass, pose or reach made valid, each became valid at one of them
+// (fertility only at the last).
+constexpr int FallbackSmoothingIterations[] = { 10, 30, 90 };
 // The turn of the nearby poses (ConstructPolycubeWithFallback), and how near a cube rotation of the world the
 // aligned frame must be to count as the world's pose.
 constexpr double PoseJitterDegrees = 2.0;
@@ -667,12 +673,15 @@ PolycubeResult InPoses(const TriangleMesh& mesh, const SurfaceConnectivity& conn
 }
 } // namespace
 
-PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std::vector<Eigen::Matrix3d>& labelSpace,
-  const std::vector<int>& segments, const PolycubeParameters& parameters, bool& usedLabelSpace,
-  const ProgressCallback& progress, const MeshTopology* topology)
+namespace
 {
-  const SurfaceConnectivity connectivity(mesh, parameters.RingSize, topology);
-  ProgressShares shares(progress);
+// One level of smoothing's attempts (ConstructPolycubeWithFallback): the first passes, then the poses, at
+// reaches from the given one up. `first` is the first passes' result at the given reach.
+PolycubeResult AtEveryReach(const TriangleMesh& mesh, const SurfaceConnectivity& connectivity,
+  const std::vector<Eigen::Matrix3d>& labelSpace, const std::vector<int>& segments,
+  const PolycubeParameters& parameters, ProgressShares& shares, bool& usedLabelSpace, PolycubeResult& first,
+  bool& firstUsedLabelSpace)
+{
   std::vector<Eigen::Matrix3d> poses;
   auto ensurePoses = [&]() {
     if (!poses.empty())
@@ -695,8 +704,6 @@ PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std
     }
   };
   const int firstReach = std::max(1, parameters.SearchReach);
-  PolycubeResult first;
-  bool firstUsedLabelSpace = !labelSpace.empty();
   for (int reach = firstReach; reach <= MaxReachFactor * firstReach; reach *= 2)
   {
     PolycubeParameters reaching = parameters;
@@ -709,7 +716,6 @@ PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std
     if (result.Valid)
     {
       usedLabelSpace = used;
-      ReportProgress(progress, 1.0);
       return result;
     }
     if (reach == firstReach)
@@ -728,7 +734,6 @@ PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std
       if (result.Valid)
       {
         usedLabelSpace = false;
-        ReportProgress(progress, 1.0);
         return result;
       }
     }
@@ -738,6 +743,52 @@ PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std
     if (!outcome.ClosestBeyond)
     {
       break;
+    }
+  }
+  return PolycubeResult();
+}
+} // namespace
+
+PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std::vector<Eigen::Matrix3d>& labelSpace,
+  const std::vector<int>& segments, const PolycubeParameters& parameters, bool& usedLabelSpace,
+  const ProgressCallback& progress, const MeshTopology* topology)
+{
+  const SurfaceConnectivity connectivity(mesh, parameters.RingSize, topology);
+  ProgressShares shares(progress);
+  const int firstSmoothing = std::max(0, parameters.SmoothingIterations);
+  std::vector<int> levels{ firstSmoothing };
+  for (const int iterations : FallbackSmoothingIterations)
+  {
+    if (iterations > firstSmoothing)
+    {
+      levels.push_back(iterations);
+    }
+  }
+  PolycubeResult first;
+  bool firstUsedLabelSpace = !labelSpace.empty();
+  for (const int iterations : levels)
+  {
+    TriangleMesh smoothed;
+    if (iterations > 0)
+    {
+      smoothed.Triangles = mesh.Triangles;
+      smoothed.Points = TaubinSmoothedPoints(mesh, connectivity.Topology, iterations);
+    }
+    PolycubeResult levelFirst;
+    bool levelUsedLabelSpace = !labelSpace.empty();
+    PolycubeResult result = AtEveryReach(iterations > 0 ? smoothed : mesh, connectivity, labelSpace, segments,
+      parameters, shares, usedLabelSpace, levelFirst, levelUsedLabelSpace);
+    if (result.Valid)
+    {
+      result.SmoothingIterations = iterations;
+      ReportProgress(progress, 1.0);
+      return result;
+    }
+    if (iterations == firstSmoothing)
+    {
+      first = std::move(levelFirst);
+      first.SmoothingIterations = iterations;
+      firstUsedLabelSpace = levelUsedLabelSpace;
     }
   }
   usedLabelSpace = firstUsedLabelSpace;

@@ -52,6 +52,9 @@ struct PolycubeParameters
   int MaxRepairIterations = 10;
   /// r ≥ 1, the relabel and untangling stages' reach in multiples of their rings (above); the fallback doubles it.
   int SearchReach = 1;
+  /// ≥ 0, the λ|μ smoothing iterations (SurfaceSmoothing.h) of the copy of the surface that the fallback labels
+  /// and deforms first; it goes on with more (ConstructPolycubeWithFallback).
+  int SmoothingIterations = 0;
 };
 
 struct PolycubeResult
@@ -72,6 +75,7 @@ struct PolycubeResult
   int CVTCorners = 0; ///< corners of the CVT labeling, before the repair
   bool Valid = false;
   int SearchReach = 1; ///< the reach of the stages that made this result
+  int SmoothingIterations = 0; ///< the smoothing of the surface copy that made it (ConstructPolycubeWithFallback)
   /// For an invalid result with a valid labeling whose first fit was not beyond repair: whether the stages took
   /// on all the folds left and failed (Within), or more were left than they take on (Beyond: more reach may help).
   enum class FoldReach
@@ -112,6 +116,11 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
  * labeling rather than the mesh's resolution (fertility turned by 117°: 375 folds left in world axes at every
  * reach, valid in a fallback pose). Where the closest attempt failed Within reach, more reach is not tried
  * (fertility decimated by half: 49 folds in a pose, invalid at every reach).
+ * Noise: when no reach gives a valid polycube, all of the above runs again on copies of the surface smoothed by
+ * SmoothingIterations, then 10, 30 and 90 λ|μ iterations (those above SmoothingIterations; SurfaceSmoothing.h):
+ * noise of half an edge length tilts the normals enough to cut the labeling into shreds whose fit folds a
+ * quarter of the triangles. The copy has the same triangles, so its labels and polycube surface are a valid
+ * polycube of the input itself; SmoothingIterations in the result says which copy made it (0: the input).
  * Progress is reported from the calling thread only, monotonically; every attempt takes half of what is left.
  * `topology`, when given, is MeshTopology(mesh), which is then not built again.
  */

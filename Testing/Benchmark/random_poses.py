@@ -7,8 +7,9 @@ Each pose is the rotation drawn by numpy.random.default_rng(seed): a normal axis
         [--polycube] --seeds FIRST END MODEL...
 
 --polycube: vtkCurveSkeleton then vtkGHBECVTPolycube with their defaults (validity, charts, corners, which frames
-were kept, the stages' reach, the polycube filter's seconds); otherwise polycubehex.mesh_surface with its defaults
-(the polycube's validity, corners and reach, the hex mesh's figures and the whole pipeline's seconds). Seeds FIRST to
+were kept, the stages' reach, the smoothing of the surface copy that made it, the polycube filter's seconds);
+otherwise polycubehex.mesh_surface with its defaults (the polycube's validity, corners, reach and smoothing, the hex
+mesh's figures and the whole pipeline's seconds). Seeds FIRST to
 END − 1. A model that is not there is skipped with a message (the shared data live beside the project, in
 ../shared/data).
 """
@@ -25,8 +26,8 @@ from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
 
 
-POLYCUBE_COLUMNS = ["valid", "charts", "corners", "frames", "reach", "polycube s"]
-PIPELINE_COLUMNS = ["valid", "corners", "reach", "hexes", "min SJ", "mean SJ", "Hausdorff / diagonal", "inverted",
+POLYCUBE_COLUMNS = ["valid", "charts", "corners", "frames", "reach", "smoothing", "polycube s"]
+PIPELINE_COLUMNS = ["valid", "corners", "reach", "smoothing", "hexes", "min SJ", "mean SJ", "Hausdorff / diagonal", "inverted",
                     "grids", "total s", "error"]
 
 
@@ -82,15 +83,16 @@ def polycube_row(surface):
     seconds = time.perf_counter() - started
     field = polycube.GetOutput(0).GetFieldData()
     value = lambda name: int(field.GetArray(name).GetTuple1(0))
-    reach = field.GetArray("SearchReach")  # absent before session 20's library
+    optional = lambda name: int(field.GetArray(name).GetTuple1(0)) if field.GetArray(name) else "–"  # older libraries
     return ["yes" if value("PolycubeValid") else "no", value("NumberOfCharts"), value("NumberOfCorners"),
-            kept_frames(field), int(reach.GetTuple1(0)) if reach else "–", f"{seconds:.2f}"]
+            kept_frames(field), optional("SearchReach"), optional("SmoothingIterations"), f"{seconds:.2f}"]
 
 
 def pipeline_row(surface):
     _, report = polycubehex.mesh_surface(surface)
     polycube, hexes = report["stages"]["polycube"], report.get("hex") or {}
-    row = ["yes" if polycube.get("valid") else "no", polycube.get("corners"), polycube.get("search_reach", "–")]
+    row = ["yes" if polycube.get("valid") else "no", polycube.get("corners"), polycube.get("search_reach", "–"),
+           polycube.get("smoothing_iterations", "–")]
     if not hexes:
         return row + ["–"] * 6 + [f"{report['total_seconds']:.1f}", report.get("error") or ""]
     return row + [hexes["cells"], f"{hexes['min_scaled_jacobian']:.3f}", f"{hexes['mean_scaled_jacobian']:.3f}",

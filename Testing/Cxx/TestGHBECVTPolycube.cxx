@@ -1,6 +1,6 @@
 // vtkGHBECVTPolycube on the Data models: charts, corners and validity with known answers, the paper's
 // HBECVT / gHBECVT comparison on the parabola (also after rigid motions and scalings), λ, a finer mesh that needs
-// more reach, determinism, errors.
+// more reach, a noisy surface that needs smoothing, determinism, errors.
 #include "FilterTesting.h"
 #include "vtkCurveSkeleton.h"
 #include "vtkGHBECVTPolycube.h"
@@ -13,6 +13,7 @@
 #include <vtkIntArray.h>
 #include <vtkLoopSubdivisionFilter.h>
 #include <vtkMath.h>
+#include <vtkPolyDataNormals.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkSphereSource.h>
@@ -225,6 +226,59 @@ void TestFineMesh(const std::string& data)
   CHECK(SamePoints(results[0].Surface, results[1].Surface));
 }
 
+void TestNoise(const std::string& data)
+{
+  // The parabola with every vertex moved along its normal by uniform noise of RMS half its mean edge length. Its
+  // normals are then too noisy for any pass, pose or reach: the polycube comes from the copy smoothed by 10 λ|μ
+  // iterations, the first of the fallback's, valid with no flipped triangle. The outputs keep the noisy input's
+  // points. (Its charts and corners depend on the noise drawn: 8 and 12 here, the clean parabola's 6 and 8 with
+  // another draw.)
+  auto parabola = filtertesting::ReadSurface(data + "/parabola.vtp");
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputData(parabola);
+  normals->ComputePointNormalsOn();
+  normals->ComputeCellNormalsOff();
+  normals->SplittingOff();
+  normals->Update();
+  vtkDataArray* n = normals->GetOutput()->GetPointData()->GetNormals();
+  double edges = 0.0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < parabola->GetNumberOfCells(); ++c)
+  {
+    parabola->GetCellPoints(c, ids);
+    for (int k = 0; k < 3; ++k)
+    {
+      double x[3], y[3];
+      parabola->GetPoint(ids->GetId(k), x);
+      parabola->GetPoint(ids->GetId((k + 1) % 3), y);
+      edges += std::sqrt(vtkMath::Distance2BetweenPoints(x, y));
+    }
+  }
+  const double amplitude = std::sqrt(3.0) * 0.5 * edges / (3.0 * parabola->GetNumberOfCells());
+  vtkNew<vtkPolyData> noisy;
+  noisy->DeepCopy(parabola);
+  std::mt19937 random(7);
+  for (vtkIdType i = 0; i < noisy->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    noisy->GetPoint(i, p);
+    const double offset = amplitude * (2.0 * (random() / 4294967296.0) - 1.0);
+    for (int c = 0; c < 3; ++c)
+    {
+      p[c] += offset * n->GetComponent(i, c);
+    }
+    noisy->GetPoints()->SetPoint(i, p);
+  }
+  const Polycube p = Build(noisy, true);
+  std::cout << "parabola with noise of half an edge: " << p.Charts << " charts, " << p.Corners << " corners, valid "
+            << p.Valid << ", smoothed by " << Field(p.Labeled, "SmoothingIterations") << "\n";
+  CHECK_EQUAL(p.Valid, 1);
+  CHECK_EQUAL(p.Flipped, 0);
+  CHECK_EQUAL(Field(p.Labeled, "SmoothingIterations"), 10);
+  CHECK(SamePoints(p.Labeled, noisy));
+  CHECK_EQUAL(Field(Build(parabola, true).Labeled, "SmoothingIterations"), 0);
+}
+
 double LabelBoundaryLength(const Polycube& p)
 {
   double length = 0.0;
@@ -362,6 +416,7 @@ int main(int argc, char* argv[])
   TestJunctions(data);
   TestLambda();
   TestFineMesh(data);
+  TestNoise(data);
   TestDeterminismAndErrors(data);
   return testharness::Finish("TestGHBECVTPolycube");
 }

@@ -20,8 +20,9 @@ labeled = servermanager.Fetch(polycube, idx=0)
 surface = servermanager.Fetch(polycube, idx=1)
 field = labeled.GetFieldData()
 check(polycube.SearchReach == 1, f"SearchReach = {polycube.SearchReach}, expected 1 by default")
+check(polycube.SmoothingIterations == 0, f"SmoothingIterations = {polycube.SmoothingIterations}, expected 0 by default")
 for name, expected in (("NumberOfCharts", 6), ("NumberOfCorners", 8), ("PolycubeValid", 1), ("FlippedTriangles", 0),
-                       ("SearchReach", 1)):
+                       ("SearchReach", 1), ("SmoothingIterations", 0)):
     value = field.GetArray(name).GetValue(0)
     check(value == expected, f"{name} = {value}, expected {expected}")
 check(surface.GetNumberOfPoints() == labeled.GetNumberOfPoints(), "the polycube has the surface's vertices")

@@ -51,6 +51,7 @@ class GHBECVTPolycubeFromPython(unittest.TestCase):
         frame = vtk_to_numpy(field.GetArray("PolycubeFrame"))
         np.testing.assert_array_equal(frame, np.eye(3).ravel())
         self.assertEqual(field.GetArray("SearchReach").GetValue(0), 1)  # at the stages' first reach
+        self.assertEqual(field.GetArray("SmoothingIterations").GetValue(0), 0)  # on the input itself
 
     def test_defaults(self):
         f = polycubehex.vtkGHBECVTPolycube()
@@ -61,6 +62,11 @@ class GHBECVTPolycubeFromPython(unittest.TestCase):
         self.assertEqual(f.GetSearchReach(), 1)
         f.SetSearchReach(0)  # clamped: the reach is at least the stages' own rings
         self.assertEqual(f.GetSearchReach(), 1)
+        self.assertEqual(f.GetSmoothingIterations(), 0)
+        f.SetSmoothingIterations(-5)  # clamped: no smoothing is the least
+        self.assertEqual(f.GetSmoothingIterations(), 0)
+        f.SetSmoothingIterations(5000)
+        self.assertEqual(f.GetSmoothingIterations(), 1000)
         self.assertEqual(f.GetNumberOfInputPorts(), 2)
         self.assertEqual(f.GetNumberOfOutputPorts(), 2)
 

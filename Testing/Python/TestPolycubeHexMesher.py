@@ -62,6 +62,7 @@ class MeshSurface(unittest.TestCase):
         self.assertEqual((stages["polycube"]["charts"], stages["polycube"]["corners"]), (6, 8))  # one bent box
         self.assertTrue(stages["polycube"]["valid"])
         self.assertEqual(stages["polycube"]["search_reach"], 1)  # the stages' first reach takes the parabola's folds
+        self.assertEqual(stages["polycube"]["smoothing_iterations"], 0)  # the parabola itself, not a smoothed copy
         self.assertGreater(stages["skeleton"]["nodes"], 0)
         self.assertEqual(stages["segmentation"]["segments"], 0)  # valid without it: not run ("auto")
         self.assertLessEqual(sum(s["seconds"] for s in stages.values()), self.report["total_seconds"])
@@ -105,7 +106,8 @@ class Command(unittest.TestCase):
                 for key in ("file", "vertices", "triangles", "bbox_diagonal"):
                     self.assertIn(key, report["input"])
                 for stage, keys in (("segmentation", ("seconds", "segments")), ("skeleton", ("seconds", "nodes")),
-                                    ("polycube", ("seconds", "charts", "corners", "valid", "search_reach")),
+                                    ("polycube", ("seconds", "charts", "corners", "valid", "search_reach",
+                                                  "smoothing_iterations")),
                                     ("hex", ("seconds",))):
                     for key in keys:
                         self.assertIn(key, report["stages"][stage])

@@ -120,7 +120,8 @@ def mesh_surface(surface, cell_size=0.03, target_cells=0, pillowing=True, segmen
                                   corners=int(_field(labeled, "NumberOfCorners")),
                                   valid=bool(_field(labeled, "PolycubeValid")),
                                   flipped_triangles=int(_field(labeled, "FlippedTriangles")),
-                                  search_reach=int(_field(labeled, "SearchReach")))
+                                  search_reach=int(_field(labeled, "SearchReach")),
+                                  smoothing_iterations=int(_field(labeled, "SmoothingIterations")))
         if not stages["polycube"]["valid"]:
             reasons = labeled.GetFieldData().GetAbstractArray("InvalidReasons")
             why = "; ".join(reasons.GetValue(i) for i in range(reasons.GetNumberOfValues())) if reasons else ""

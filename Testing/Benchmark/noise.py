@@ -1,0 +1,63 @@
+"""Noisy surfaces: the polycube alone, or the whole pipeline, per model and noise amplitude, as a table.
+
+Every vertex moves along its normal (vtkPolyDataNormals, no splitting) by normal noise of RMS AMPLITUDE mean edge
+lengths, drawn by numpy.random.default_rng(1); amplitude 0 is the surface as it is. Run from the source tree after
+building build/vtk:
+
+    PYTHONPATH=build/vtk/lib/python3/dist-packages /usr/bin/python3 Testing/Benchmark/noise.py \\
+        [--polycube] [--amplitudes 0.5,1] MODEL...
+
+The columns are random_poses.py's after the amplitude and the triangle count. "smoothing" is the λ|μ smoothing of
+the surface copy that made the polycube: above 0 means that no pass, pose or reach made the noisy surface itself
+valid (vtkGHBECVTPolycube's fallback). A model that is not there is skipped with a message (the shared data live
+beside the project, in ../shared/data).
+"""
+
+import argparse
+import os
+
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
+
+from random_poses import PIPELINE_COLUMNS, POLYCUBE_COLUMNS, pipeline_row, polycube_row, print_header, print_row, \
+    read_models
+
+
+def noisy(surface, amplitude):
+    if amplitude == 0:
+        return surface
+    points = vtk_to_numpy(surface.GetPoints().GetData()).astype(float)
+    triangles = vtk_to_numpy(surface.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    edge = np.linalg.norm(points[triangles[:, 1]] - points[triangles[:, 0]], axis=1).mean()
+    normals = vtkPolyDataNormals()
+    normals.SetInputData(surface)
+    normals.ComputePointNormalsOn()
+    normals.SplittingOff()
+    normals.Update()
+    directions = vtk_to_numpy(normals.GetOutput().GetPointData().GetNormals())
+    offsets = amplitude * edge * np.random.default_rng(1).standard_normal(len(points))
+    moved = vtkPolyData()
+    moved.DeepCopy(surface)
+    moved.GetPoints().SetData(numpy_to_vtk(points + offsets[:, None] * directions, deep=True))
+    return moved
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--polycube", action="store_true", help="the polycube alone, not the whole pipeline")
+    parser.add_argument("--amplitudes", type=lambda text: [float(a) for a in text.split(",")], default=[0.5, 1.0],
+                        metavar="A,A,...", help="noise RMS in mean edge lengths (default 0.5,1)")
+    parser.add_argument("models", nargs="+", help="closed triangle surfaces (.obj, .vtp, ...)")
+    arguments = parser.parse_args()
+    columns = POLYCUBE_COLUMNS if arguments.polycube else PIPELINE_COLUMNS
+    print_header(["model", "noise", "triangles"] + columns, {"model", "valid", "frames", "error"})
+    for path, surface in read_models(arguments.models):
+        for amplitude in arguments.amplitudes:
+            row = polycube_row(noisy(surface, amplitude)) if arguments.polycube else pipeline_row(noisy(surface, amplitude))
+            print_row([os.path.basename(path), amplitude, surface.GetNumberOfCells()] + row)
+
+
+if __name__ == "__main__":
+    main()
