@@ -27,15 +27,15 @@
  * than those stages take on, the passes (and the poses, unless the world-axes pass is beyond reach again) are
  * tried again with twice the reach, up to four times SearchReach; field data `SearchReach` is the reach of the
  * kept result. When no reach does, everything is tried again on copies of the surface smoothed by
- * SmoothingIterations, then 10, 30 and 90 iterations of Taubin's λ|μ filter (noise of half an edge length shreds
- * the labeling); the copies have the input's triangles, so their polycube is one of the input, whose
+ * SmoothingIterations, then 10, 30, 90 and 270 iterations of Taubin's λ|μ filter (noise of half an edge length
+ * shreds the labeling); the copies have the input's triangles, so their polycube is one of the input, whose
  * points the outputs keep. Field data `SmoothingIterations` says which copy made the result (0: the input).
  *
  * Output port 0 "Labeled Surface": the input with cell data `PolycubeLabel` (0..5 = +X, −X, +Y, −Y, +Z, −Z, in the
  * polycube's own axes) and `ChartId`, point data `PolycubeCoordinates` and `IsCorner`, field data
  * `NumberOfCharts`, `NumberOfCorners`, `PolycubeValid`, `FlippedTriangles`, `InvalidReasons`, `Iterations`,
- * `UsedCurveSkeleton`, `PolycubeFrame`, `SearchReach`, `SmoothingIterations`, `CVTNumberOfCharts`, `CVTNumberOfCorners` (before repair),
- * `Seconds` (labeling, repair, deformation).
+ * `UsedCurveSkeleton`, `PolycubeFrame`, `SearchReach`, `SmoothingIterations`, `CVTNumberOfCharts`,
+ * `CVTNumberOfCorners` (before repair), `Seconds` (labeling, repair, deformation).
  * Output port 1 "Polycube": the same triangles at `PolycubeCoordinates`, with the same cell data.
  *
  * Preconditions: those of vtkCurveSkeleton (closed, manifold, one component; repaired or reported by the
@@ -126,8 +126,8 @@ public:
   /**
    * The λ|μ smoothing iterations of the surface copy that the polycube is first built on (default 0: the input
    * itself). Where no pass, pose or reach gives a valid polycube, the filter goes on with copies smoothed by
-   * 10, 30 and 90 iterations (those above this value). A few iterations (10) give a noisy scan a polycube with
-   * fewer corners than its raw normals do.
+   * 10, 30, 90 and 270 iterations (those above this value). A value above 0 skips the attempts on the surface
+   * as it is, for one known to be too noisy for them.
    */
   vtkSetClampMacro(SmoothingIterations, int, 0, 1000);
   vtkGetMacro(SmoothingIterations, int);

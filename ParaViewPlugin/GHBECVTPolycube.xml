@@ -90,7 +90,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="SmoothingIterations" command="SetSmoothingIterations" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000"/>
-        <Documentation>The iterations of Taubin's lambda|mu smoothing applied to the copy of the surface that the polycube is first built on (0: the input itself). When no pass, pose or reach gives a valid polycube, the filter goes on with copies smoothed by 10, 30 and 90 iterations (those above this value): noise of half an edge length tilts the normals enough to shred the labeling. The copies have the input's triangles, so their polycube is a polycube of the input, whose points the outputs keep; field data SmoothingIterations says which copy made the result. A few iterations (10) give a noisy scan a polycube with fewer corners than its raw normals do.</Documentation>
+        <Documentation>The iterations of Taubin's lambda|mu smoothing applied to the copy of the surface that the polycube is first built on (0: the input itself). When no pass, pose or reach gives a valid polycube, the filter goes on with copies smoothed by 10, 30, 90 and 270 iterations (those above this value): noise of half an edge length tilts the normals enough to shred the labeling. The copies have the input's triangles, so their polycube is a polycube of the input, whose points the outputs keep; field data SmoothingIterations says which copy made the result. A value above 0 skips the attempts on the surface as it is, for one known to be too noisy for them.</Documentation>
       </IntVectorProperty>
 
       <PropertyGroup label="Frames">

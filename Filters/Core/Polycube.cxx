@@ -47,10 +47,11 @@ constexpr int RelabelRings = 4;
 // Loop-subdivided twice (111,456 triangles, valid at reach 4).
 constexpr int MaxReachFactor = 4;
 // When no reach gives a valid polycube, the surface smoothed by these many λ|μ iterations (those above the
-// given SmoothingIterations), in this order: measured on the six shared models with normal noise of 0.5 of the
-// mean edge length, five of which no pass, pose or reach made valid, each became valid at one of them
-// (fertility only at the last).
-constexpr int FallbackSmoothingIterations[] = { 10, 30, 90 };
+// given SmoothingIterations), in this order, each three times the one before. Measured on the six shared models
+// with their vertices moved along their normals by noise of RMS half an edge length: no pass, pose or reach
+// makes four or five of them valid as they are, and the fallback makes all six valid, most at 10 iterations;
+// fertility, whose validity hangs on its pose and λ even without noise, needed 30 or 270 (two draws of the noise).
+constexpr int FallbackSmoothingIterations[] = { 10, 30, 90, 270 };
 // The turn of the nearby poses (ConstructPolycubeWithFallback), and how near a cube rotation of the world the
 // aligned frame must be to count as the world's pose.
 constexpr double PoseJitterDegrees = 2.0;
@@ -790,6 +791,11 @@ PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std
       first.SmoothingIterations = iterations;
       firstUsedLabelSpace = levelUsedLabelSpace;
     }
+  }
+  if (levels.size() > 1)
+  {
+    first.InvalidReasons.push_back("no copy of the surface smoothed by up to " + std::to_string(levels.back()) +
+      " lambda|mu iterations gave a valid polycube either");
   }
   usedLabelSpace = firstUsedLabelSpace;
   ReportProgress(progress, 1.0);

@@ -55,7 +55,8 @@ def main():
     print_header(["model", "noise", "triangles"] + columns, {"model", "valid", "frames", "error"})
     for path, surface in read_models(arguments.models):
         for amplitude in arguments.amplitudes:
-            row = polycube_row(noisy(surface, amplitude)) if arguments.polycube else pipeline_row(noisy(surface, amplitude))
+            moved = noisy(surface, amplitude)
+            row = polycube_row(moved) if arguments.polycube else pipeline_row(moved)
             print_row([os.path.basename(path), amplitude, surface.GetNumberOfCells()] + row)
 
 

@@ -27,8 +27,8 @@ from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
 
 
 POLYCUBE_COLUMNS = ["valid", "charts", "corners", "frames", "reach", "smoothing", "polycube s"]
-PIPELINE_COLUMNS = ["valid", "corners", "reach", "smoothing", "hexes", "min SJ", "mean SJ", "Hausdorff / diagonal", "inverted",
-                    "grids", "total s", "error"]
+PIPELINE_COLUMNS = ["valid", "corners", "reach", "smoothing", "hexes", "min SJ", "mean SJ", "Hausdorff / diagonal",
+                    "inverted", "grids", "total s", "error"]
 
 
 def print_header(header, text_columns):

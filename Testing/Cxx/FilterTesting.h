@@ -8,13 +8,20 @@
 #include <vtkCommand.h>
 #include <vtkDataSet.h>
 #include <vtkExecutive.h>
+#include <vtkIdList.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
 #include <vtkObject.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkPoints.h>
+#include <vtkPointData.h>
+#include <vtkPolyDataNormals.h>
 #include <vtkXMLPolyDataReader.h>
+
+#include <cmath>
+#include <random>
 
 #include <fstream>
 #include <iostream>
@@ -23,6 +30,48 @@
 
 namespace filtertesting
 {
+
+// `surface` with every vertex moved along its normal by uniform noise of RMS `rms` mean edge lengths (raw
+// std::mt19937 output from `seed`: the same noise on every platform).
+inline vtkSmartPointer<vtkPolyData> NoisyAlongNormals(vtkPolyData* surface, double rms, unsigned seed)
+{
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputData(surface);
+  normals->ComputePointNormalsOn();
+  normals->ComputeCellNormalsOff();
+  normals->SplittingOff();
+  normals->Update();
+  vtkDataArray* n = normals->GetOutput()->GetPointData()->GetNormals();
+  double edges = 0.0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    surface->GetCellPoints(c, ids);
+    for (int k = 0; k < 3; ++k)
+    {
+      double x[3], y[3];
+      surface->GetPoint(ids->GetId(k), x);
+      surface->GetPoint(ids->GetId((k + 1) % 3), y);
+      edges += std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]));
+    }
+  }
+  const double amplitude = std::sqrt(3.0) * rms * edges / (3.0 * surface->GetNumberOfCells());
+  auto noisy = vtkSmartPointer<vtkPolyData>::New();
+  noisy->DeepCopy(surface);
+  std::mt19937 random(seed);
+  for (vtkIdType i = 0; i < noisy->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    noisy->GetPoint(i, p);
+    const double offset = amplitude * (2.0 * (random() / 4294967296.0) - 1.0);
+    for (int c = 0; c < 3; ++c)
+    {
+      p[c] += offset * n->GetComponent(i, c);
+    }
+    noisy->GetPoints()->SetPoint(i, p);
+  }
+  return noisy;
+}
 
 inline vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
 {

@@ -13,7 +13,6 @@
 #include <vtkIntArray.h>
 #include <vtkLoopSubdivisionFilter.h>
 #include <vtkMath.h>
-#include <vtkPolyDataNormals.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkSphereSource.h>
@@ -234,41 +233,7 @@ void TestNoise(const std::string& data)
   // points. (Its charts and corners depend on the noise drawn: 8 and 12 here, the clean parabola's 6 and 8 with
   // another draw.)
   auto parabola = filtertesting::ReadSurface(data + "/parabola.vtp");
-  vtkNew<vtkPolyDataNormals> normals;
-  normals->SetInputData(parabola);
-  normals->ComputePointNormalsOn();
-  normals->ComputeCellNormalsOff();
-  normals->SplittingOff();
-  normals->Update();
-  vtkDataArray* n = normals->GetOutput()->GetPointData()->GetNormals();
-  double edges = 0.0;
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < parabola->GetNumberOfCells(); ++c)
-  {
-    parabola->GetCellPoints(c, ids);
-    for (int k = 0; k < 3; ++k)
-    {
-      double x[3], y[3];
-      parabola->GetPoint(ids->GetId(k), x);
-      parabola->GetPoint(ids->GetId((k + 1) % 3), y);
-      edges += std::sqrt(vtkMath::Distance2BetweenPoints(x, y));
-    }
-  }
-  const double amplitude = std::sqrt(3.0) * 0.5 * edges / (3.0 * parabola->GetNumberOfCells());
-  vtkNew<vtkPolyData> noisy;
-  noisy->DeepCopy(parabola);
-  std::mt19937 random(7);
-  for (vtkIdType i = 0; i < noisy->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    noisy->GetPoint(i, p);
-    const double offset = amplitude * (2.0 * (random() / 4294967296.0) - 1.0);
-    for (int c = 0; c < 3; ++c)
-    {
-      p[c] += offset * n->GetComponent(i, c);
-    }
-    noisy->GetPoints()->SetPoint(i, p);
-  }
+  vtkSmartPointer<vtkPolyData> noisy = filtertesting::NoisyAlongNormals(parabola, 0.5, 7);
   const Polycube p = Build(noisy, true);
   std::cout << "parabola with noise of half an edge: " << p.Charts << " charts, " << p.Corners << " corners, valid "
             << p.Valid << ", smoothed by " << Field(p.Labeled, "SmoothingIterations") << "\n";

@@ -7,7 +7,9 @@
 // valid). In the third, 30° about z, fertility is valid neither in the skeleton's frames nor in world axes, and
 // the first four of those poses fail too. Every one of them at the stages' first reach. Last, the bunny
 // Loop-subdivided once (27,864 triangles): the same folds span twice the vertex rings, beyond the stages' first
-// reach, and it is valid at twice the reach. Skipped when the folder is absent.
+// reach, and it is valid at twice the reach. Then each model with noise of RMS half an edge length along its
+// normals: all six valid, at least four of them (as measured) only from a smoothed copy — the bust, eight and the
+// rocker arm at 10 λ|μ iterations, fertility at 270. Skipped when the folder is absent.
 #include "FilterTesting.h"
 #include "vtkGHBECVTPolycube.h"
 
@@ -17,6 +19,7 @@
 #include <vtkStringArray.h>
 #include <vtkTransform.h>
 #include <vtkTransformPolyDataFilter.h>
+#include <vtkTrivialProducer.h>
 
 #include <chrono>
 #include <cstdio>
@@ -122,8 +125,30 @@ int main(int argc, char* argv[])
     CHECK_EQUAL(run.Value("FlippedTriangles"), 0);
     CHECK_EQUAL(run.Value("SearchReach"), 2);
   }
+  // Noise: each model with its vertices moved along their normals by uniform noise of RMS half an edge length.
+  int noisyValid = 0, smoothed = 0;
+  for (const char* name : { "bunny_igl.obj", "bust_hexgen.obj", "eight.obj", "fertility_hexgen.obj", "hepta_hexgen.obj",
+         "rockerarm_hexgen.obj" })
+  {
+    if (!std::ifstream(shared + "/" + name))
+    {
+      continue;
+    }
+    vtkNew<vtkTrivialProducer> noisy;
+    noisy->SetOutput(filtertesting::NoisyAlongNormals(filtertesting::ReadSurface(shared + "/" + name), 0.5, 11));
+    const PolycubeRun run = RunPolycube(noisy);
+    std::printf("%s with noise of half an edge: %d charts, %d corners, valid %d, %d flipped, smoothing %d, %.1f s\n",
+      name, run.Value("NumberOfCharts"), run.Value("NumberOfCorners"), run.Value("PolycubeValid"),
+      run.Value("FlippedTriangles"), run.Value("SmoothingIterations"), run.Seconds);
+    CHECK_EQUAL(run.Value("PolycubeValid"), 1);
+    CHECK_EQUAL(run.Value("FlippedTriangles"), 0);
+    noisyValid += run.Value("PolycubeValid");
+    smoothed += run.Value("SmoothingIterations") > 0 ? 1 : 0;
+  }
+  std::cout << noisyValid << " noisy models give a valid polycube, " << smoothed << " of them from a smoothed copy\n";
   if (present == 6)
   {
+    CHECK(smoothed >= 4); // as measured: no pass, pose or reach makes four of them valid as they are
     CHECK(valid == 6);
     CHECK(rotatedValid == 18);
   }
