@@ -119,7 +119,7 @@ PolycubeResult ConstructPolycube(const TriangleMesh& mesh, const std::vector<Eig
  * Noise: when no reach gives a valid polycube, all of the above runs again on copies of the surface smoothed by
  * SmoothingIterations, then 10, 30, 90 and 270 λ|μ iterations (those above SmoothingIterations;
  * SurfaceSmoothing.h): noise of half an edge length tilts the normals enough to cut the labeling into shreds
- * whose fit folds a quarter of the triangles. The copy has the same triangles, so its labels and polycube surface
+ * whose fit folds a quarter of the triangles or more. The copy has the same triangles, so its labels and polycube surface
  * are a valid polycube of the input itself; SmoothingIterations in the result says which copy made it (0: the
  * input).
  * Progress is reported from the calling thread only, monotonically; every attempt takes half of what is left.

@@ -13,16 +13,12 @@ valid (vtkGHBECVTPolycube's fallback). A model that is not there is skipped with
 beside the project, in ../shared/data).
 """
 
-import argparse
-import os
-
 import numpy as np
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
 
-from random_poses import PIPELINE_COLUMNS, POLYCUBE_COLUMNS, pipeline_row, polycube_row, print_header, print_row, \
-    read_models
+from random_poses import survey_variants
 
 
 def noisy(surface, amplitude):
@@ -45,19 +41,8 @@ def noisy(surface, amplitude):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--polycube", action="store_true", help="the polycube alone, not the whole pipeline")
-    parser.add_argument("--amplitudes", type=lambda text: [float(a) for a in text.split(",")], default=[0.5, 1.0],
-                        metavar="A,A,...", help="noise RMS in mean edge lengths (default 0.5,1)")
-    parser.add_argument("models", nargs="+", help="closed triangle surfaces (.obj, .vtp, ...)")
-    arguments = parser.parse_args()
-    columns = POLYCUBE_COLUMNS if arguments.polycube else PIPELINE_COLUMNS
-    print_header(["model", "noise", "triangles"] + columns, {"model", "valid", "frames", "error"})
-    for path, surface in read_models(arguments.models):
-        for amplitude in arguments.amplitudes:
-            moved = noisy(surface, amplitude)
-            row = polycube_row(moved) if arguments.polycube else pipeline_row(moved)
-            print_row([os.path.basename(path), amplitude, surface.GetNumberOfCells()] + row)
+    survey_variants(__doc__.splitlines()[0], "noise", "--amplitudes", float, [0.5, 1.0],
+                    "noise RMS in mean edge lengths (default 0.5,1)", noisy)
 
 
 if __name__ == "__main__":

@@ -100,6 +100,24 @@ def pipeline_row(surface):
                   f"{report['total_seconds']:.1f}", ""]
 
 
+def survey_variants(description, column, option, parse, default, help_text, make):
+    """The command line and table of a survey of variants of each model (resolutions.py, noise.py): `option` lists
+    the values, `make(surface, value)` makes the variant, its row is polycube_row's or pipeline_row's."""
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument("--polycube", action="store_true", help="the polycube alone, not the whole pipeline")
+    parser.add_argument(option, dest="values", type=lambda text: [parse(value) for value in text.split(",")],
+                        default=default, metavar="V,V,...", help=help_text)
+    parser.add_argument("models", nargs="+", help="closed triangle surfaces (.obj, .vtp, ...)")
+    arguments = parser.parse_args()
+    columns = POLYCUBE_COLUMNS if arguments.polycube else PIPELINE_COLUMNS
+    print_header(["model", column, "triangles"] + columns, {"model", "valid", "frames", "error"})
+    for path, surface in read_models(arguments.models):
+        for value in arguments.values:
+            variant = make(surface, value)
+            row = polycube_row(variant) if arguments.polycube else pipeline_row(variant)
+            print_row([os.path.basename(path), value, variant.GetNumberOfCells()] + row)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--polycube", action="store_true", help="the polycube alone, not the whole pipeline")

@@ -11,13 +11,9 @@ otherwise polycubehex.mesh_surface's), after the level and the triangle count. A
 with a message (the shared data live beside the project, in ../shared/data).
 """
 
-import argparse
-import os
-
 from vtkmodules.vtkFiltersModeling import vtkLoopSubdivisionFilter
 
-from random_poses import PIPELINE_COLUMNS, POLYCUBE_COLUMNS, pipeline_row, polycube_row, print_header, print_row, \
-    read_models
+from random_poses import survey_variants
 
 
 def subdivided(surface, level):
@@ -31,19 +27,8 @@ def subdivided(surface, level):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--polycube", action="store_true", help="the polycube alone, not the whole pipeline")
-    parser.add_argument("--levels", type=lambda text: [int(level) for level in text.split(",")], default=[0, 1],
-                        metavar="L,L,...", help="Loop subdivision levels (default 0,1)")
-    parser.add_argument("models", nargs="+", help="closed triangle surfaces (.obj, .vtp, ...)")
-    arguments = parser.parse_args()
-    columns = POLYCUBE_COLUMNS if arguments.polycube else PIPELINE_COLUMNS
-    print_header(["model", "level", "triangles"] + columns, {"model", "valid", "frames", "error"})
-    for path, surface in read_models(arguments.models):
-        for level in arguments.levels:
-            fine = subdivided(surface, level)
-            row = polycube_row(fine) if arguments.polycube else pipeline_row(fine)
-            print_row([os.path.basename(path), level, fine.GetNumberOfCells()] + row)
+    survey_variants(__doc__.splitlines()[0], "level", "--levels", int, [0, 1], "Loop subdivision levels (default 0,1)",
+                    subdivided)
 
 
 if __name__ == "__main__":
