@@ -1,4 +1,5 @@
-// Shared helpers of the filter tests: reading models, catching VTK errors and warnings, checking values.
+// Shared helpers of the filter tests: reading models, making noisy copies, catching VTK errors and warnings,
+// checking values.
 #ifndef PolycubeHex_FilterTesting_h
 #define PolycubeHex_FilterTesting_h
 
@@ -6,25 +7,25 @@
 
 #include <vtkAlgorithm.h>
 #include <vtkCommand.h>
+#include <vtkDataArray.h>
 #include <vtkDataSet.h>
 #include <vtkExecutive.h>
 #include <vtkIdList.h>
-#include <vtkDataArray.h>
+#include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
 #include <vtkObject.h>
-#include <vtkPolyData.h>
-#include <vtkSmartPointer.h>
-#include <vtkPoints.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
 #include <vtkPolyDataNormals.h>
+#include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <cmath>
-#include <random>
-
 #include <fstream>
 #include <iostream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -52,7 +53,7 @@ inline vtkSmartPointer<vtkPolyData> NoisyAlongNormals(vtkPolyData* surface, doub
       double x[3], y[3];
       surface->GetPoint(ids->GetId(k), x);
       surface->GetPoint(ids->GetId((k + 1) % 3), y);
-      edges += std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]));
+      edges += std::sqrt(vtkMath::Distance2BetweenPoints(x, y));
     }
   }
   const double amplitude = std::sqrt(3.0) * rms * edges / (3.0 * surface->GetNumberOfCells());
