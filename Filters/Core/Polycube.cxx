@@ -677,11 +677,10 @@ PolycubeResult InPoses(const TriangleMesh& mesh, const SurfaceConnectivity& conn
 namespace
 {
 // One level of smoothing's attempts (ConstructPolycubeWithFallback): the first passes, then the poses, at
-// reaches from the given one up. `first` is the first passes' result at the given reach.
+// reaches from the given one up. The first valid result, or else the first passes' result at the given reach.
 PolycubeResult AtEveryReach(const TriangleMesh& mesh, const SurfaceConnectivity& connectivity,
   const std::vector<Eigen::Matrix3d>& labelSpace, const std::vector<int>& segments,
-  const PolycubeParameters& parameters, ProgressShares& shares, bool& usedLabelSpace, PolycubeResult& first,
-  bool& firstUsedLabelSpace)
+  const PolycubeParameters& parameters, ProgressShares& shares, bool& usedLabelSpace)
 {
   std::vector<Eigen::Matrix3d> poses;
   auto ensurePoses = [&]() {
@@ -705,6 +704,8 @@ PolycubeResult AtEveryReach(const TriangleMesh& mesh, const SurfaceConnectivity&
     }
   };
   const int firstReach = std::max(1, parameters.SearchReach);
+  PolycubeResult first;
+  bool firstUsedLabelSpace = !labelSpace.empty();
   for (int reach = firstReach; reach <= MaxReachFactor * firstReach; reach *= 2)
   {
     PolycubeParameters reaching = parameters;
@@ -746,7 +747,8 @@ PolycubeResult AtEveryReach(const TriangleMesh& mesh, const SurfaceConnectivity&
       break;
     }
   }
-  return PolycubeResult();
+  usedLabelSpace = firstUsedLabelSpace;
+  return first;
 }
 } // namespace
 
@@ -767,29 +769,28 @@ PolycubeResult ConstructPolycubeWithFallback(const TriangleMesh& mesh, const std
   }
   PolycubeResult first;
   bool firstUsedLabelSpace = !labelSpace.empty();
+  // Each copy goes on smoothing the one before (the same iterations as from the input, bit for bit).
+  TriangleMesh smoothed;
+  smoothed.Triangles = mesh.Triangles;
+  smoothed.Points = mesh.Points;
+  int smoothedIterations = 0;
   for (const int iterations : levels)
   {
-    TriangleMesh smoothed;
-    if (iterations > 0)
-    {
-      smoothed.Triangles = mesh.Triangles;
-      smoothed.Points = TaubinSmoothedPoints(mesh, connectivity.Topology, iterations);
-    }
-    PolycubeResult levelFirst;
-    bool levelUsedLabelSpace = !labelSpace.empty();
-    PolycubeResult result = AtEveryReach(iterations > 0 ? smoothed : mesh, connectivity, labelSpace, segments,
-      parameters, shares, usedLabelSpace, levelFirst, levelUsedLabelSpace);
+    smoothed.Points = TaubinSmoothedPoints(smoothed, connectivity.Topology, iterations - smoothedIterations);
+    smoothedIterations = iterations;
+    bool used = false;
+    PolycubeResult result = AtEveryReach(smoothed, connectivity, labelSpace, segments, parameters, shares, used);
+    result.SmoothingIterations = iterations;
     if (result.Valid)
     {
-      result.SmoothingIterations = iterations;
+      usedLabelSpace = used;
       ReportProgress(progress, 1.0);
       return result;
     }
     if (iterations == firstSmoothing)
     {
-      first = std::move(levelFirst);
-      first.SmoothingIterations = iterations;
-      firstUsedLabelSpace = levelUsedLabelSpace;
+      first = std::move(result);
+      firstUsedLabelSpace = used;
     }
   }
   if (levels.size() > 1)
