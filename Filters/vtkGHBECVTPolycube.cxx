@@ -115,6 +115,7 @@ int vtkGHBECVTPolycube::RequestData(
   {
     return 0;
   }
+  const int refinementRounds = polycubehex::RefineCheckedSurface(this, surface, this->MaximumRingArea);
   const polycubehex::TriangleMesh& mesh = surface.Mesh;
   const int nt = mesh.NumberOfTriangles();
 
@@ -226,6 +227,7 @@ int vtkGHBECVTPolycube::RequestData(
   polycubehex::AddFieldValue(field, "UsedCurveSkeleton", usedSkeleton ? 1 : 0);
   polycubehex::AddFieldValue(field, "SearchReach", result.SearchReach);
   polycubehex::AddFieldValue(field, "SmoothingIterations", result.SmoothingIterations);
+  polycubehex::AddFieldValue(field, "RefinementRounds", refinementRounds);
   std::vector<double> frame; // row-major: the polycube's axes in the input's coordinates
   for (int i = 0; i < 3; ++i)
   {
@@ -286,4 +288,5 @@ void vtkGHBECVTPolycube::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxRepairIterations: " << this->MaxRepairIterations << "\n";
   os << indent << "SearchReach: " << this->SearchReach << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "MaximumRingArea: " << this->MaximumRingArea << "\n";
 }

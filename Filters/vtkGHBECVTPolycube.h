@@ -31,10 +31,18 @@
  * shreds the labeling); the copies have the input's triangles, so their polycube is one of the input, whose
  * points the outputs keep. Field data `SmoothingIterations` says which copy made the result (0: the input).
  *
+ * A surface whose triangles span whole parts of it (a CAD tessellation: vtkCylinderSource's caps are fans of
+ * slivers) has ring neighbourhoods that are not local, and its labeling goes wrong. Where one triangle and its
+ * two rings cover more than MaximumRingArea of the area, the surface is first refined without loss (edges split
+ * at their midpoints, round after round; SurfaceRefinement.h), with a warning; the outputs then hold the refined
+ * triangles, with the input's cell data copied to each part of a triangle and its point data interpolated
+ * (floating point) or copied from the nearest input point (the rest). Field data `RefinementRounds` says how
+ * many rounds (0: the input's triangles).
+ *
  * Output port 0 "Labeled Surface": the input with cell data `PolycubeLabel` (0..5 = +X, −X, +Y, −Y, +Z, −Z, in the
  * polycube's own axes) and `ChartId`, point data `PolycubeCoordinates` and `IsCorner`, field data
  * `NumberOfCharts`, `NumberOfCorners`, `PolycubeValid`, `FlippedTriangles`, `InvalidReasons`, `Iterations`,
- * `UsedCurveSkeleton`, `PolycubeFrame`, `SearchReach`, `SmoothingIterations`, `CVTNumberOfCharts`,
+ * `UsedCurveSkeleton`, `PolycubeFrame`, `SearchReach`, `SmoothingIterations`, `RefinementRounds`, `CVTNumberOfCharts`,
  * `CVTNumberOfCorners` (before repair), `Seconds` (labeling, repair, deformation).
  * Output port 1 "Polycube": the same triangles at `PolycubeCoordinates`, with the same cell data.
  *
@@ -133,6 +141,16 @@ public:
   vtkGetMacro(SmoothingIterations, int);
   ///@}
 
+  ///@{
+  /**
+   * The largest fraction of the surface's area that one triangle and its two rings of neighbours may cover
+   * before the surface is refined (above). Default 0.1: every model of Data/ and ../shared/data stays below
+   * 0.06, vtkCylinderSource's 48-sided cylinder is at 0.54. 1 never refines.
+   */
+  vtkSetClampMacro(MaximumRingArea, double, 0.001, 1.0);
+  vtkGetMacro(MaximumRingArea, double);
+  ///@}
+
 protected:
   vtkGHBECVTPolycube();
   ~vtkGHBECVTPolycube() override = default;
@@ -150,6 +168,7 @@ protected:
   int MaxRepairIterations = 10;
   int SearchReach = 1;
   int SmoothingIterations = 0;
+  double MaximumRingArea = 0.1;
 
 private:
   vtkGHBECVTPolycube(const vtkGHBECVTPolycube&) = delete;

@@ -1,5 +1,7 @@
 #include "vtkPolycubeHexSurface.h"
 
+#include "SurfaceRefinement.h"
+
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -13,6 +15,8 @@
 #include <vtkPolyData.h>
 #include <vtkTriangleFilter.h>
 
+#include <algorithm>
+#include <iomanip>
 #include <sstream>
 
 namespace polycubehex
@@ -100,6 +104,110 @@ bool ExtractCheckedSurface(vtkAlgorithm* self, vtkPolyData* input, CheckedSurfac
     vtkWarningWithObjectMacro(self, << "Repaired the input without loss: " << w << ".");
   }
   return true;
+}
+
+int RefineCheckedSurface(vtkAlgorithm* self, CheckedSurface& surface, double maximumFraction)
+{
+  const RefinedSurface refined = RefineToLocalRings(surface.Mesh, *surface.Topology, maximumFraction);
+  if (refined.Rounds == 0)
+  {
+    return 0;
+  }
+  const TriangleMesh& mesh = refined.Mesh;
+  vtkNew<vtkPolyData> cells;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(mesh.NumberOfPoints());
+  for (int i = 0; i < mesh.NumberOfPoints(); ++i)
+  {
+    points->SetPoint(i, mesh.Points[i].data());
+  }
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(mesh.NumberOfTriangles(), 3 * mesh.NumberOfTriangles());
+  for (const Triangle& t : mesh.Triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  cells->SetPoints(points);
+  cells->SetPolys(polys);
+
+  // Point data: the arrays are indexed by the input's points (surface.SourcePoint of a mesh point).
+  vtkPointData* inPD = surface.Cells->GetPointData();
+  vtkPointData* outPD = cells->GetPointData();
+  vtkNew<vtkIdList> sources;
+  std::vector<double> weights;
+  for (int a = 0; a < inPD->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* in = inPD->GetAbstractArray(a);
+    vtkSmartPointer<vtkAbstractArray> out = vtkSmartPointer<vtkAbstractArray>::Take(in->NewInstance());
+    out->SetName(in->GetName());
+    out->SetNumberOfComponents(in->GetNumberOfComponents());
+    out->SetNumberOfTuples(mesh.NumberOfPoints());
+    const bool interpolate = in->GetDataType() == VTK_DOUBLE || in->GetDataType() == VTK_FLOAT;
+    for (int p = 0; p < mesh.NumberOfPoints(); ++p)
+    {
+      const std::vector<std::pair<int, double>>& from = refined.Sources[p];
+      if (interpolate)
+      {
+        sources->SetNumberOfIds(static_cast<vtkIdType>(from.size()));
+        weights.resize(from.size());
+        for (size_t k = 0; k < from.size(); ++k)
+        {
+          sources->SetId(static_cast<vtkIdType>(k), surface.SourcePoint[from[k].first]);
+          weights[k] = from[k].second;
+        }
+        out->InterpolateTuple(p, sources, in, weights.data());
+      }
+      else
+      {
+        // The nearest input point: the largest weight, the first of equal ones.
+        size_t nearest = 0;
+        for (size_t k = 1; k < from.size(); ++k)
+        {
+          nearest = from[k].second > from[nearest].second ? k : nearest;
+        }
+        out->SetTuple(p, surface.SourcePoint[from[nearest].first], in);
+      }
+    }
+    outPD->AddArray(out);
+  }
+  for (int attribute = 0; attribute < vtkDataSetAttributes::NUM_ATTRIBUTES; ++attribute)
+  {
+    if (vtkAbstractArray* active = inPD->GetAbstractAttribute(attribute))
+    {
+      outPD->SetActiveAttribute(active->GetName(), attribute);
+    }
+  }
+  vtkCellData* inCD = surface.Cells->GetCellData();
+  cells->GetCellData()->CopyAllocate(inCD, mesh.NumberOfTriangles());
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    cells->GetCellData()->CopyData(inCD, refined.SourceTriangle[t], t);
+  }
+
+  const int before = surface.Mesh.NumberOfTriangles();
+  surface.Mesh = mesh;
+  surface.SourcePoint.resize(mesh.NumberOfPoints());
+  for (int i = 0; i < mesh.NumberOfPoints(); ++i)
+  {
+    surface.SourcePoint[i] = i;
+  }
+  surface.Cells = cells;
+  surface.Topology = std::make_unique<MeshTopology>(surface.Mesh);
+
+  std::ostringstream message;
+  message << std::setprecision(2) << "Refined the input without loss: a triangle's two-ring covered "
+          << 100.0 * refined.LargestFractionBefore << "% of the area (more than MaximumRingArea, "
+          << 100.0 * maximumFraction
+          << "%), too much for the labeling's neighbourhoods to be local (a CAD tessellation?); edges split at "
+             "their midpoints in "
+          << refined.Rounds << (refined.Rounds == 1 ? " round" : " rounds") << " and " << refined.Flips
+          << " flipped within planes: " << before
+          << " triangles became " << mesh.NumberOfTriangles() << ", the largest two-ring "
+          << 100.0 * refined.LargestFractionAfter << "%.";
+  vtkWarningWithObjectMacro(self, << message.str());
+  return refined.Rounds;
 }
 
 void AddVectors(vtkDataSetAttributes* attributes, const char* name, const std::vector<Vec3>& values)

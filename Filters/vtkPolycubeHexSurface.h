@@ -66,6 +66,14 @@ void AddFieldValue(vtkFieldData* field, const char* name, int value);
 /// Adds a double array with `values` as its tuples (one component) to field data.
 void AddFieldValues(vtkFieldData* field, const char* name, const std::vector<double>& values);
 
+/**
+ * Refines `surface` losslessly where one triangle's two-ring covers more than `maximumFraction` of its area
+ * (SurfaceRefinement.h), carrying the input's arrays over: cell data from the input triangle each new one lies
+ * in; floating-point point data interpolated at the new points; other point data (ids, labels) from the input
+ * point of largest weight. Warns through `self` when it refined. @return the rounds applied (0: unchanged).
+ */
+int RefineCheckedSurface(vtkAlgorithm* self, CheckedSurface& surface, double maximumFraction);
+
 /// Writes the checked surface into `output` with the input's point data (through SourcePoint) and cell data.
 void BuildSurfaceOutput(vtkPolyData* input, const CheckedSurface& surface, vtkPolyData* output);
 

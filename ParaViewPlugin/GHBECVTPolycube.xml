@@ -92,6 +92,10 @@
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>The iterations of Taubin's lambda|mu smoothing applied to the copy of the surface that the polycube is first built on (0: the input itself). When no pass, pose or reach gives a valid polycube, the filter goes on with copies smoothed by 10, 30, 90 and 270 iterations (those above this value): noise of half an edge length tilts the normals enough to shred the labeling. The copies have the input's triangles, so their polycube is a polycube of the input, whose points the outputs keep; field data SmoothingIterations says which copy made the result. A value above 0 skips the attempts on the surface as it is, for one known to be too noisy for them.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MaximumRingArea" command="SetMaximumRingArea" number_of_elements="1" default_values="0.1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.001" max="1"/>
+        <Documentation>The largest fraction of the surface's area that one triangle and its two rings of neighbours may cover before the surface is refined. A CAD tessellation, whose triangles span whole parts (vtkCylinderSource's caps are fans of slivers, every vertex on a rim), has ring neighbourhoods that are not local, and its labeling goes wrong. Above this fraction the filter refines the surface without loss, with a warning: the triangles whose two-ring covers too much split at their edge midpoints (their neighbours conformingly), then edges within planes flipped to Delaunay, round after round. The outputs then hold the refined triangles, with the input's cell data copied and its point data interpolated (floating point) or copied from the nearest input point (the rest); field data RefinementRounds says how many rounds. Default 0.1: every model of Data/ and of the shared test surfaces stays below 0.06; the 48-sided cylinder is at 0.54. 1 never refines.</Documentation>
+      </DoubleVectorProperty>
 
       <PropertyGroup label="Frames">
         <Property name="Skeleton"/>
@@ -109,6 +113,7 @@
         <Property name="MaxRepairIterations"/>
         <Property name="SearchReach"/>
         <Property name="SmoothingIterations"/>
+        <Property name="MaximumRingArea"/>
       </PropertyGroup>
 
       <OutputPort name="Labeled Surface" index="0" id="port0"/>

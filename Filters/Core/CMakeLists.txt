@@ -40,6 +40,7 @@ add_library(PolycubeHexCore STATIC
   SpectralEmbedding.cxx
   SurfaceCheck.cxx
   SurfaceProjection.cxx
+  SurfaceRefinement.cxx
   SurfaceSmoothing.cxx
   TriangleMesh.cxx)
 set_target_properties(PolycubeHexCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,12 +1,16 @@
 // vtkGHBECVTPolycube on the Data models: charts, corners and validity with known answers, the paper's
 // HBECVT / gHBECVT comparison on the parabola (also after rigid motions and scalings), λ, a finer mesh that needs
-// more reach, a noisy surface that needs smoothing, determinism, errors.
+// more reach, a noisy surface that needs smoothing, a CAD
+// tessellation that needs refining, determinism, errors.
 #include "FilterTesting.h"
 #include "vtkCurveSkeleton.h"
 #include "vtkGHBECVTPolycube.h"
 
 #include <vtkCellData.h>
+#include <vtkCleanPolyData.h>
+#include <vtkCylinderSource.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
@@ -18,6 +22,8 @@
 #include <vtkSphereSource.h>
 #include <vtkTransform.h>
 #include <vtkTransformPolyDataFilter.h>
+#include <vtkTriangle.h>
+#include <vtkTriangleFilter.h>
 
 #include <cmath>
 #include <functional>
@@ -244,6 +250,118 @@ void TestNoise(const std::string& data)
   CHECK_EQUAL(Field(Build(parabola, true).Labeled, "SmoothingIterations"), 0);
 }
 
+void TestCADTessellation()
+{
+  // vtkCylinderSource (48 sides, capped, triangulated: 188 triangles, every vertex on a rim): one triangle's
+  // two-ring covers 54% of the area, above MaximumRingArea (10%), so the filter refines it without loss and
+  // warns. The refined surface carries the input's arrays: a linear point field (x) is interpolated exactly, an
+  // integer one (the point's index) is copied from an input point (the input's points keep their indices), and
+  // cell data from
+  // the input triangle each new one lies in, in that triangle's plane. The polycube is a valid box. With
+  // MaximumRingArea 1 the input's triangles are kept.
+  vtkNew<vtkCylinderSource> source;
+  source->SetResolution(48);
+  source->SetHeight(3.0);
+  source->SetRadius(0.5);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(source->GetOutputPort());
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputConnection(triangles->GetOutputPort());
+  clean->Update();
+  vtkNew<vtkPolyData> cylinder;
+  cylinder->CopyStructure(clean->GetOutput());
+  const vtkIdType inputPoints = cylinder->GetNumberOfPoints(), inputCells = cylinder->GetNumberOfCells();
+  vtkNew<vtkDoubleArray> x;
+  x->SetName("X");
+  vtkNew<vtkIntArray> pointIndex;
+  pointIndex->SetName("PointIndex");
+  for (vtkIdType i = 0; i < inputPoints; ++i)
+  {
+    x->InsertNextValue(cylinder->GetPoint(i)[0]);
+    pointIndex->InsertNextValue(static_cast<int>(i));
+  }
+  cylinder->GetPointData()->AddArray(x);
+  cylinder->GetPointData()->AddArray(pointIndex);
+  vtkNew<vtkIntArray> cellIndex;
+  cellIndex->SetName("CellIndex");
+  for (vtkIdType c = 0; c < inputCells; ++c)
+  {
+    cellIndex->InsertNextValue(static_cast<int>(c));
+  }
+  cylinder->GetCellData()->AddArray(cellIndex);
+
+  vtkNew<vtkGHBECVTPolycube> filter;
+  filter->SetInputData(cylinder);
+  vtkNew<filtertesting::MessageCatcher> messages;
+  messages->Watch(filter);
+  filter->Update();
+  vtkPolyData* labeled = filter->GetOutput(0);
+  std::cout << "CAD cylinder: " << inputCells << " triangles refined in " << Field(labeled, "RefinementRounds")
+            << " rounds to " << labeled->GetNumberOfCells() << "; " << Field(labeled, "NumberOfCharts")
+            << " charts, " << Field(labeled, "NumberOfCorners") << " corners, valid "
+            << Field(labeled, "PolycubeValid") << "\n";
+  CHECK(Field(labeled, "RefinementRounds") >= 1);
+  CHECK(messages->WarningMentions("Refined the input without loss"));
+  CHECK(messages->Errors.empty());
+  CHECK(labeled->GetNumberOfCells() > inputCells);
+  CHECK_EQUAL(filter->GetOutput(1)->GetNumberOfCells(), labeled->GetNumberOfCells());
+  CHECK_EQUAL(Field(labeled, "PolycubeValid"), 1);
+  CHECK_EQUAL(Field(labeled, "NumberOfCharts"), 6);
+  CHECK_EQUAL(Field(labeled, "NumberOfCorners"), 8);
+  vtkDataArray* outX = labeled->GetPointData()->GetArray("X");
+  vtkDataArray* outIndex = labeled->GetPointData()->GetArray("PointIndex");
+  vtkDataArray* outCell = labeled->GetCellData()->GetArray("CellIndex");
+  CHECK(outX && outIndex && outCell);
+  if (!outX || !outIndex || !outCell)
+  {
+    return;
+  }
+  double worstX = 0.0, worstPlane = 0.0;
+  bool inputPointsKept = true, indicesValid = true;
+  for (vtkIdType i = 0; i < labeled->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    labeled->GetPoint(i, p);
+    worstX = std::max(worstX, std::abs(outX->GetTuple1(i) - p[0]));
+    const vtkIdType from = static_cast<vtkIdType>(outIndex->GetTuple1(i));
+    indicesValid = indicesValid && from >= 0 && from < inputPoints;
+    if (i < inputPoints)
+    {
+      cylinder->GetPoint(i, q);
+      inputPointsKept = inputPointsKept && from == i && p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
+    }
+  }
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < labeled->GetNumberOfCells(); ++c)
+  {
+    double a[3], b[3], d[3], normal[3];
+    cylinder->GetCellPoints(static_cast<vtkIdType>(outCell->GetTuple1(c)), ids);
+    cylinder->GetPoint(ids->GetId(0), a);
+    cylinder->GetPoint(ids->GetId(1), b);
+    cylinder->GetPoint(ids->GetId(2), d);
+    vtkTriangle::ComputeNormal(a, b, d, normal);
+    labeled->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k < 3; ++k)
+    {
+      double p[3];
+      labeled->GetPoint(ids->GetId(k), p);
+      const double offset[3] = { p[0] - a[0], p[1] - a[1], p[2] - a[2] };
+      worstPlane = std::max(worstPlane, std::abs(vtkMath::Dot(offset, normal)));
+    }
+  }
+  CHECK(worstX < 1e-14);
+  CHECK(inputPointsKept);
+  CHECK(indicesValid);
+  CHECK(worstPlane < 1e-14);
+
+  filter->SetMaximumRingArea(1.0);
+  filter->Update();
+  CHECK_EQUAL(Field(filter->GetOutput(0), "RefinementRounds"), 0);
+  CHECK_EQUAL(filter->GetOutput(0)->GetNumberOfCells(), inputCells);
+  filter->SetMaximumRingArea(0.0);
+  CHECK_EQUAL(filter->GetMaximumRingArea(), 0.001);
+}
+
 double LabelBoundaryLength(const Polycube& p)
 {
   double length = 0.0;
@@ -382,6 +500,7 @@ int main(int argc, char* argv[])
   TestLambda();
   TestFineMesh(data);
   TestNoise(data);
+  TestCADTessellation();
   TestDeterminismAndErrors(data);
   return testharness::Finish("TestGHBECVTPolycube");
 }

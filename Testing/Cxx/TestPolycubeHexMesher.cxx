@@ -1,13 +1,15 @@
 // vtkPolycubeHexMesher on the Data models: all-hex, conforming meshes with no inverted hex, a closed manifold
 // boundary of the input's genus, scaled Jacobian ≥ 0.5, Hausdorff ≤ 1% of the diagonal, volume within 2%;
-// pillowing; ProjectToSurface off keeps the boundary where the mapping put it; field data against the cell data;
+// a CAD tessellation (a cylinder whose triangles span it); pillowing; ProjectToSurface off keeps the boundary where the mapping put it; field data against the cell data;
 // the retry for a poor worst hex; determinism; progress; errors on what is not a valid polycube.
 #include "FilterTesting.h"
 #include "vtkGHBECVTPolycube.h"
 #include "vtkPolycubeHexMesher.h"
 
 #include <vtkCellData.h>
+#include <vtkCleanPolyData.h>
 #include <vtkCellTypes.h>
+#include <vtkCylinderSource.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
@@ -17,6 +19,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkSphereSource.h>
+#include <vtkTriangleFilter.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
@@ -172,6 +175,44 @@ void TestModel(const std::string& data, const std::string& name, int genus, doub
   CHECK_NEAR(Field(mesh, "MeanScaledJacobian"), mean, 1e-9);
   vtkDataArray* parametric = mesh->GetPointData()->GetArray("ParametricCoordinates");
   CHECK(parametric && parametric->GetNumberOfComponents() == 3 && parametric->GetNumberOfTuples() == mesh->GetNumberOfPoints());
+}
+
+void TestCADCylinder()
+{
+  // vtkCylinderSource (48 sides, capped, triangulated: 188 triangles, every vertex on a rim) as a CAD export
+  // tessellates it. Before the polycube filter refined such surfaces, the mesher took 950 s on it and kept a mesh
+  // with 10 inverted hexes (min scaled Jacobian −0.06) from its fifth grid. Now: a conforming mesh of the
+  // cylinder from the first grid, none inverted, within 3% of the diagonal (the rims are rounded at the cells'
+  // scale) and 5% of the volume (measured 2.4% and 1.5%).
+  vtkNew<vtkCylinderSource> source;
+  source->SetResolution(48);
+  source->SetHeight(3.0);
+  source->SetRadius(0.5);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(source->GetOutputPort());
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputConnection(triangles->GetOutputPort());
+  clean->Update();
+  vtkPolyData* input = clean->GetOutput();
+  const Measured m = Measure(HexMesh(input));
+  vtkUnstructuredGrid* mesh = m.Mesh;
+  const double volume = SurfaceVolume(input);
+  std::cout << "CAD cylinder: " << mesh->GetNumberOfCells() << " hexes, scaled Jacobian min "
+            << Field(mesh, "MinScaledJacobian") << " mean " << Field(mesh, "MeanScaledJacobian") << ", inverted "
+            << Field(mesh, "NumberOfInvertedCells") << ", grids " << Field(mesh, "GridAttempts") << ", Hausdorff "
+            << Field(mesh, "RelativeHausdorffDistance") << " of the diagonal, volume " << m.Volume << " vs " << volume
+            << "\n";
+  CHECK(mesh->GetNumberOfCells() > 0);
+  CHECK(m.AllHexes);
+  CHECK_EQUAL(Field(mesh, "NumberOfInvertedCells"), 0.0);
+  // Its first grid, acceptable as it is (AcceptableScaledJacobian, 0.1); measured 0.20.
+  CHECK_EQUAL(Field(mesh, "GridAttempts"), 1.0);
+  CHECK(Field(mesh, "MinScaledJacobian") >= 0.1);
+  CHECK(Field(mesh, "RelativeHausdorffDistance") <= 0.03);
+  CHECK(std::abs(m.Volume - volume) <= 0.05 * volume);
+  CHECK_EQUAL(m.FacesUsedMoreThanTwice, 0);
+  CHECK_EQUAL(m.BoundaryEdgesNotShared, 0);
+  CHECK_EQUAL(m.BoundaryEuler, 2);
 }
 
 void TestPillowing(const std::string& data)
@@ -357,6 +398,7 @@ int main(int argc, char* argv[])
   TestModel(data, "t_junction", 0, 0.015);
   TestModel(data, "y_tubes", 0, 0.015);
   TestModel(data, "torus", 1, 0.015);
+  TestCADCylinder();
   TestPillowing(data);
   TestProjectToSurfaceOff(data);
   TestCellSize(data);

@@ -21,8 +21,9 @@ surface = servermanager.Fetch(polycube, idx=1)
 field = labeled.GetFieldData()
 check(polycube.SearchReach == 1, f"SearchReach = {polycube.SearchReach}, expected 1 by default")
 check(polycube.SmoothingIterations == 0, f"SmoothingIterations = {polycube.SmoothingIterations}, expected 0 by default")
+check(polycube.MaximumRingArea == 0.1, f"MaximumRingArea = {polycube.MaximumRingArea}, expected 0.1 by default")
 for name, expected in (("NumberOfCharts", 6), ("NumberOfCorners", 8), ("PolycubeValid", 1), ("FlippedTriangles", 0),
-                       ("SearchReach", 1), ("SmoothingIterations", 0)):
+                       ("SearchReach", 1), ("SmoothingIterations", 0), ("RefinementRounds", 0)):
     value = field.GetArray(name).GetValue(0)
     check(value == expected, f"{name} = {value}, expected {expected}")
 check(surface.GetNumberOfPoints() == labeled.GetNumberOfPoints(), "the polycube has the surface's vertices")

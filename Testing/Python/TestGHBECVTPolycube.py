@@ -52,6 +52,7 @@ class GHBECVTPolycubeFromPython(unittest.TestCase):
         np.testing.assert_array_equal(frame, np.eye(3).ravel())
         self.assertEqual(field.GetArray("SearchReach").GetValue(0), 1)  # at the stages' first reach
         self.assertEqual(field.GetArray("SmoothingIterations").GetValue(0), 0)  # on the input itself
+        self.assertEqual(field.GetArray("RefinementRounds").GetValue(0), 0)  # its own triangles: its rings are local
 
     def test_defaults(self):
         f = polycubehex.vtkGHBECVTPolycube()
@@ -67,6 +68,11 @@ class GHBECVTPolycubeFromPython(unittest.TestCase):
         self.assertEqual(f.GetSmoothingIterations(), 0)
         f.SetSmoothingIterations(5000)
         self.assertEqual(f.GetSmoothingIterations(), 1000)
+        self.assertEqual(f.GetMaximumRingArea(), 0.1)
+        f.SetMaximumRingArea(2.0)  # clamped: a fraction of the area, 1 never refines
+        self.assertEqual(f.GetMaximumRingArea(), 1.0)
+        f.SetMaximumRingArea(0.0)
+        self.assertEqual(f.GetMaximumRingArea(), 0.001)
         self.assertEqual(f.GetNumberOfInputPorts(), 2)
         self.assertEqual(f.GetNumberOfOutputPorts(), 2)
 

@@ -63,6 +63,8 @@ class MeshSurface(unittest.TestCase):
         self.assertTrue(stages["polycube"]["valid"])
         self.assertEqual(stages["polycube"]["search_reach"], 1)  # the stages' first reach takes the parabola's folds
         self.assertEqual(stages["polycube"]["smoothing_iterations"], 0)  # the parabola itself, not a smoothed copy
+        self.assertEqual(stages["polycube"]["refinement_rounds"], 0)  # on its own triangles
+        self.assertEqual(stages["polycube"]["triangles"], self.report["input"]["triangles"])
         self.assertGreater(stages["skeleton"]["nodes"], 0)
         self.assertEqual(stages["segmentation"]["segments"], 0)  # valid without it: not run ("auto")
         self.assertLessEqual(sum(s["seconds"] for s in stages.values()), self.report["total_seconds"])
@@ -107,7 +109,7 @@ class Command(unittest.TestCase):
                     self.assertIn(key, report["input"])
                 for stage, keys in (("segmentation", ("seconds", "segments")), ("skeleton", ("seconds", "nodes")),
                                     ("polycube", ("seconds", "charts", "corners", "valid", "search_reach",
-                                                  "smoothing_iterations")),
+                                                  "smoothing_iterations", "refinement_rounds", "triangles")),
                                     ("hex", ("seconds",))):
                     for key in keys:
                         self.assertIn(key, report["stages"][stage])

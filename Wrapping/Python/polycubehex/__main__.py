@@ -150,6 +150,8 @@ def mesh_command(args):
     reach = f" at reach {polycube['search_reach']}" if polycube["search_reach"] > 1 else ""
     if polycube["smoothing_iterations"] > 0:
         reach += f" on the surface smoothed by {polycube['smoothing_iterations']} iterations"
+    if polycube["refinement_rounds"] > 0:
+        reach += f" on the surface refined to {polycube['triangles']} triangles"
     print(f"polycube     {polycube['charts']} charts, {polycube['corners']} corners, valid{reach}, "
           f"{polycube['seconds']:.2f} s")
     print(f"hex mesh     {hexes['cells']} hexes, scaled Jacobian min {hexes['min_scaled_jacobian']:.3f} "

@@ -121,7 +121,9 @@ def mesh_surface(surface, cell_size=0.03, target_cells=0, pillowing=True, segmen
                                   valid=bool(_field(labeled, "PolycubeValid")),
                                   flipped_triangles=int(_field(labeled, "FlippedTriangles")),
                                   search_reach=int(_field(labeled, "SearchReach")),
-                                  smoothing_iterations=int(_field(labeled, "SmoothingIterations")))
+                                  smoothing_iterations=int(_field(labeled, "SmoothingIterations")),
+                                  refinement_rounds=int(_field(labeled, "RefinementRounds")),
+                                  triangles=labeled.GetNumberOfCells())
         if not stages["polycube"]["valid"]:
             reasons = labeled.GetFieldData().GetAbstractArray("InvalidReasons")
             why = "; ".join(reasons.GetValue(i) for i in range(reasons.GetNumberOfValues())) if reasons else ""
