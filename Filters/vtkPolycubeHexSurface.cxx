@@ -22,6 +22,30 @@
 namespace polycubehex
 {
 
+namespace
+{
+// `mesh`'s points (as doubles) and triangles into `output`.
+void SetPointsAndTriangles(const TriangleMesh& mesh, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(mesh.NumberOfPoints());
+  for (int i = 0; i < mesh.NumberOfPoints(); ++i)
+  {
+    points->SetPoint(i, mesh.Points[i].data());
+  }
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(mesh.NumberOfTriangles(), 3 * mesh.NumberOfTriangles());
+  for (const Triangle& t : mesh.Triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  output->SetPoints(points);
+  output->SetPolys(polys);
+}
+} // namespace
+
 bool ExtractCheckedSurface(vtkAlgorithm* self, vtkPolyData* input, CheckedSurface& surface)
 {
   surface = CheckedSurface();
@@ -115,22 +139,7 @@ int RefineCheckedSurface(vtkAlgorithm* self, CheckedSurface& surface, double max
   }
   const TriangleMesh& mesh = refined.Mesh;
   vtkNew<vtkPolyData> cells;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(mesh.NumberOfPoints());
-  for (int i = 0; i < mesh.NumberOfPoints(); ++i)
-  {
-    points->SetPoint(i, mesh.Points[i].data());
-  }
-  vtkNew<vtkCellArray> polys;
-  polys->AllocateExact(mesh.NumberOfTriangles(), 3 * mesh.NumberOfTriangles());
-  for (const Triangle& t : mesh.Triangles)
-  {
-    const vtkIdType ids[3] = { t[0], t[1], t[2] };
-    polys->InsertNextCell(3, ids);
-  }
-  cells->SetPoints(points);
-  cells->SetPolys(polys);
+  SetPointsAndTriangles(mesh, cells);
 
   // Point data: the arrays are indexed by the input's points (surface.SourcePoint of a mesh point).
   vtkPointData* inPD = surface.Cells->GetPointData();
@@ -245,23 +254,8 @@ void AddFieldValues(vtkFieldData* field, const char* name, const std::vector<dou
 void BuildSurfaceOutput(vtkPolyData* input, const CheckedSurface& surface, vtkPolyData* output)
 {
   const TriangleMesh& mesh = surface.Mesh;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(mesh.NumberOfPoints());
-  for (int i = 0; i < mesh.NumberOfPoints(); ++i)
-  {
-    points->SetPoint(i, mesh.Points[i].data());
-  }
-  vtkNew<vtkCellArray> polys;
-  polys->AllocateExact(mesh.NumberOfTriangles(), 3 * mesh.NumberOfTriangles());
-  for (const Triangle& t : mesh.Triangles)
-  {
-    const vtkIdType ids[3] = { t[0], t[1], t[2] };
-    polys->InsertNextCell(3, ids);
-  }
   output->Initialize();
-  output->SetPoints(points);
-  output->SetPolys(polys);
+  SetPointsAndTriangles(mesh, output);
 
   vtkPointData* inPD = surface.Cells->GetPointData();
   output->GetPointData()->CopyAllocate(inPD, mesh.NumberOfPoints());

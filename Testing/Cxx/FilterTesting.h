@@ -1,12 +1,14 @@
-// Shared helpers of the filter tests: reading models, making noisy copies, catching VTK errors and warnings,
-// checking values.
+// Shared helpers of the filter tests: reading models, making noisy copies and CAD-style surfaces, catching VTK
+// errors and warnings, checking values.
 #ifndef PolycubeHex_FilterTesting_h
 #define PolycubeHex_FilterTesting_h
 
 #include "../Core/TestHarness.h"
 
 #include <vtkAlgorithm.h>
+#include <vtkCleanPolyData.h>
 #include <vtkCommand.h>
+#include <vtkCylinderSource.h>
 #include <vtkDataArray.h>
 #include <vtkDataSet.h>
 #include <vtkExecutive.h>
@@ -20,6 +22,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkSmartPointer.h>
+#include <vtkTriangleFilter.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <cmath>
@@ -31,6 +34,24 @@
 
 namespace filtertesting
 {
+
+// vtkCylinderSource (radius 0.5, height 3, capped) with `sides` sides, triangulated and cleaned as a CAD export's
+// STL would be read: every vertex on a rim, the caps fans of slivers, each side a quad of two slivers.
+inline vtkSmartPointer<vtkPolyData> CADCylinder(int sides)
+{
+  vtkNew<vtkCylinderSource> source;
+  source->SetResolution(sides);
+  source->SetHeight(3.0);
+  source->SetRadius(0.5);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(source->GetOutputPort());
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputConnection(triangles->GetOutputPort());
+  clean->Update();
+  vtkSmartPointer<vtkPolyData> cylinder = vtkSmartPointer<vtkPolyData>::New();
+  cylinder->CopyStructure(clean->GetOutput()); // the source's normals and texture coordinates are not the shape's
+  return cylinder;
+}
 
 // `surface` with every vertex moved along its normal by uniform noise of RMS `rms` mean edge lengths (raw
 // std::mt19937 output from `seed`: the same noise on every platform).

@@ -7,8 +7,6 @@
 #include "vtkGHBECVTPolycube.h"
 
 #include <vtkCellData.h>
-#include <vtkCleanPolyData.h>
-#include <vtkCylinderSource.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkExecutive.h>
@@ -23,7 +21,6 @@
 #include <vtkTransform.h>
 #include <vtkTransformPolyDataFilter.h>
 #include <vtkTriangle.h>
-#include <vtkTriangleFilter.h>
 
 #include <cmath>
 #include <functional>
@@ -259,17 +256,7 @@ void TestCADTessellation()
   // cell data from
   // the input triangle each new one lies in, in that triangle's plane. The polycube is a valid box. With
   // MaximumRingArea 1 the input's triangles are kept.
-  vtkNew<vtkCylinderSource> source;
-  source->SetResolution(48);
-  source->SetHeight(3.0);
-  source->SetRadius(0.5);
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputConnection(source->GetOutputPort());
-  vtkNew<vtkCleanPolyData> clean;
-  clean->SetInputConnection(triangles->GetOutputPort());
-  clean->Update();
-  vtkNew<vtkPolyData> cylinder;
-  cylinder->CopyStructure(clean->GetOutput());
+  vtkSmartPointer<vtkPolyData> cylinder = filtertesting::CADCylinder(48);
   const vtkIdType inputPoints = cylinder->GetNumberOfPoints(), inputCells = cylinder->GetNumberOfCells();
   vtkNew<vtkDoubleArray> x;
   x->SetName("X");

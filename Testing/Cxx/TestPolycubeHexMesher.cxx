@@ -7,9 +7,7 @@
 #include "vtkPolycubeHexMesher.h"
 
 #include <vtkCellData.h>
-#include <vtkCleanPolyData.h>
 #include <vtkCellTypes.h>
-#include <vtkCylinderSource.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
@@ -19,7 +17,6 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkSphereSource.h>
-#include <vtkTriangleFilter.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
@@ -184,16 +181,7 @@ void TestCADCylinder()
   // with 10 inverted hexes (min scaled Jacobian −0.06) from its fifth grid. Now: a conforming mesh of the
   // cylinder from the first grid, none inverted, within 3% of the diagonal (the rims are rounded at the cells'
   // scale) and 5% of the volume (measured 2.4% and 1.5%).
-  vtkNew<vtkCylinderSource> source;
-  source->SetResolution(48);
-  source->SetHeight(3.0);
-  source->SetRadius(0.5);
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputConnection(source->GetOutputPort());
-  vtkNew<vtkCleanPolyData> clean;
-  clean->SetInputConnection(triangles->GetOutputPort());
-  clean->Update();
-  vtkPolyData* input = clean->GetOutput();
+  vtkSmartPointer<vtkPolyData> input = filtertesting::CADCylinder(48);
   const Measured m = Measure(HexMesh(input));
   vtkUnstructuredGrid* mesh = m.Mesh;
   const double volume = SurfaceVolume(input);

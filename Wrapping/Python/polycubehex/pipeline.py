@@ -68,10 +68,11 @@ def _bounding_box_diagonal(data):
 
 
 def mesh_surface(surface, cell_size=0.03, target_cells=0, pillowing=True, segmentation="auto", number_of_segments=8,
-                 progress=None, file_name=None):
+                 progress=None, file_name=None, max_ring_area=0.1):
     """Hex-meshes a closed triangle surface (vtkPolyData).
 
     cell_size: grid cell edge relative to the polycube's bounding-box diagonal (ignored when target_cells > 0).
+    max_ring_area: vtkGHBECVTPolycube's MaximumRingArea (a CAD tessellation is refined above it; 1: never).
     segmentation: "auto" (SLO pre-segmentation only when the polycube without it is not valid), "always" or
     "never". progress: called as progress(stage, fraction). Returns (vtkUnstructuredGrid or None, report).
     """
@@ -98,6 +99,7 @@ def mesh_surface(surface, cell_size=0.03, target_cells=0, pillowing=True, segmen
             polycube.SetInputData(labeled_input)
             polycube.SetSkeletonConnection(skeleton.GetOutputPort(0))
             polycube.SetUsePreSegmentation(presegmented)
+            polycube.SetMaximumRingArea(max_ring_area)
             stages["polycube"]["seconds"] += _run(polycube, "polycube", progress, report["warnings"])
             return polycube
 
