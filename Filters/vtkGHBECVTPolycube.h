@@ -34,10 +34,10 @@
  * A surface whose triangles span whole parts of it (a CAD tessellation: vtkCylinderSource's caps are fans of
  * slivers) has ring neighbourhoods that are not local, and its labeling goes wrong. Where one triangle and its
  * two rings cover more than MaximumRingArea of the area, the surface is first refined without loss (edges split
- * at their midpoints, round after round; SurfaceRefinement.h), with a warning; the outputs then hold the refined
- * triangles, with the input's cell data copied to each part of a triangle and its point data interpolated
- * (floating point) or copied from the nearest input point (the rest). Field data `RefinementRounds` says how
- * many rounds (0: the input's triangles).
+ * at their midpoints, then flipped to Delaunay within planes, round after round; SurfaceRefinement.h), with a
+ * warning; the outputs then hold the refined triangles, with the input's cell data copied to each part of a
+ * triangle and its point data interpolated (floating point) or copied from the nearest input point (the rest).
+ * Field data `RefinementRounds` says how many rounds (0: the input's triangles).
  *
  * Output port 0 "Labeled Surface": the input with cell data `PolycubeLabel` (0..5 = +X, −X, +Y, −Y, +Z, −Z, in the
  * polycube's own axes) and `ChartId`, point data `PolycubeCoordinates` and `IsCorner`, field data

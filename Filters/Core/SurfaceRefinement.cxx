@@ -182,7 +182,8 @@ RefinedSurface RefineToLocalRings(const TriangleMesh& mesh, const MeshTopology& 
       s.LargestFractionBefore = largest;
     }
     s.LargestFractionAfter = largest;
-    if (largest <= maximumFraction || round == maxRounds)
+    // A fraction of 1 or more never refines, though rounding may put a whole-surface ring a little above 1.
+    if (largest <= maximumFraction || maximumFraction >= 1.0 || round == maxRounds)
     {
       break;
     }

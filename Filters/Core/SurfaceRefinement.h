@@ -62,7 +62,8 @@ int FlipCoplanarEdges(TriangleMesh& mesh);
 /**
  * Refines until no triangle's RefinementRings-ring covers more than `maximumFraction` of the area, at most
  * `maxRounds` rounds, and no round that would take the mesh past `maxTriangles`. Deterministic: the same
- * mesh gives the same refinement, point for point. With nothing to refine, the input itself (Rounds 0).
+ * mesh gives the same refinement, point for point. With nothing to refine, or `maximumFraction` ≥ 1, the input
+ * itself (Rounds 0).
  */
 RefinedSurface RefineToLocalRings(const TriangleMesh& mesh, const MeshTopology& topology, double maximumFraction,
   int maxRounds = 8, int maxTriangles = 2000000);

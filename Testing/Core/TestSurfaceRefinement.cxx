@@ -213,6 +213,9 @@ int main()
   CHECK_EQUAL(unchanged.Flips, 0);
   CHECK(unchanged.Mesh.Points == sphere.Points);
   CHECK(unchanged.Mesh.Triangles == sphere.Triangles);
+  // The cube's rings cover all of it, a fraction of 1 up to rounding: 1 still means never.
+  CHECK_EQUAL(RefineToLocalRings(cube, MeshTopology(cube), 1.0).Rounds, 0);
+  CHECK(RefineToLocalRings(cube, MeshTopology(cube), 0.1).Rounds > 0);
   TriangleMesh curved = sphere;
   CHECK_EQUAL(FlipCoplanarEdges(curved), 0);
 
