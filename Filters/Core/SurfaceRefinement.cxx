@@ -130,7 +130,7 @@ int FlipCoplanarEdges(TriangleMesh& mesh)
       const std::vector<Vec3>& p = mesh.Points;
       const Vec3 n1 = Unit(Cross(Sub(p[x], p[a]), Sub(p[y], p[a])));
       const Vec3 n2 = Unit(Cross(Sub(p[y], p[b]), Sub(p[x], p[b])));
-      if (Dot(n1, n2) < 1.0 - Coplanar || Angle(p[a], p[x], p[y]) + Angle(p[b], p[y], p[x]) <= M_PI + NotCocircular)
+      if (Dot(n1, n2) < 1.0 - Coplanar || Angle(p[a], p[x], p[y]) + Angle(p[b], p[y], p[x]) <= std::acos(-1.0) + NotCocircular)
       {
         continue;
       }
