@@ -7,8 +7,9 @@ read. Run from the source tree after building build/vtk:
         [--max-ring-area 0.1] [SHAPE...]
 
 SHAPE is cylinderN (vtkCylinderSource with N sides, radius 0.5, height 3), coneN (vtkConeSource, N sides),
-sphereN (vtkSphereSource, N by N) or cube (vtkCubeSource, 12 triangles); by default cylinder12, cylinder24,
-cylinder48, cylinder96, cylinder200, cube, sphere8 and cone32. "2-ring" is the largest fraction of the area that a
+sphereN (vtkSphereSource, N by N), cube (vtkCubeSource, 12 triangles), or one of the prisms lbracket, tbar and
+ushape (an L, T or U profile extruded, each face one polygon before triangulation); by default all of them, with
+12, 24, 48, 96 and 200 sides for the cylinder, 8 for the sphere and 32 for the cone. "2-ring" is the largest fraction of the area that a
 triangle and its two rings cover, above MaximumRingArea vtkGHBECVTPolycube refines the surface; "refined" is
 the triangles the polycube was built on. --max-ring-area 1 turns the refinement off (the pipeline before session 22).
 """
@@ -18,12 +19,38 @@ import time
 
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkCleanPolyData, vtkTriangleFilter
 from vtkmodules.vtkFiltersSources import vtkConeSource, vtkCubeSource, vtkCylinderSource, vtkSphereSource
 
 from polycubehex import pipeline
 
-DEFAULT_SHAPES = ["cylinder12", "cylinder24", "cylinder48", "cylinder96", "cylinder200", "cube", "sphere8", "cone32"]
+DEFAULT_SHAPES = ["cylinder12", "cylinder24", "cylinder48", "cylinder96", "cylinder200", "cube", "lbracket", "tbar",
+                  "ushape", "sphere8", "cone32"]
+PROFILES = {  # counter-clockwise outlines in the xy plane, and the extrusion's height
+    "lbracket": ([(0, 0), (3, 0), (3, 1), (1, 1), (1, 2.5), (0, 2.5)], 1.2),
+    "tbar": ([(0, 0), (1, 0), (1, 2), (2, 2), (2, 3), (-1, 3), (-1, 2), (0, 2)], 0.8),
+    "ushape": ([(0, 0), (3, 0), (3, 2), (2, 2), (2, 1), (1, 1), (1, 2), (0, 2)], 1.0),
+}
+
+
+def prism(profile, height):
+    """The profile extruded along z: two polygons and a quad per side, outward."""
+    n = len(profile)
+    points = vtkPoints()
+    for z in (0.0, height):
+        for x, y in profile:
+            points.InsertNextPoint(x, y, z)
+    polygons = vtkCellArray()
+    polygons.InsertNextCell(n, list(reversed(range(n))))
+    polygons.InsertNextCell(n, [n + i for i in range(n)])
+    for i in range(n):
+        polygons.InsertNextCell(4, [i, (i + 1) % n, n + (i + 1) % n, n + i])
+    surface = vtkPolyData()
+    surface.SetPoints(points)
+    surface.SetPolys(polygons)
+    return surface
 
 
 def source(shape):
@@ -43,10 +70,15 @@ def source(shape):
         s.SetPhiResolution(int(shape[len("sphere"):]))
     elif shape == "cube":
         s = vtkCubeSource()
+    elif shape in PROFILES:
+        s = None
     else:
         raise SystemExit(f"unknown shape {shape}")
     triangles = vtkTriangleFilter()
-    triangles.SetInputConnection(s.GetOutputPort())
+    if s is None:
+        triangles.SetInputData(prism(*PROFILES[shape]))
+    else:
+        triangles.SetInputConnection(s.GetOutputPort())
     clean = vtkCleanPolyData()
     clean.SetInputConnection(triangles.GetOutputPort())
     clean.Update()
