@@ -107,8 +107,8 @@ HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>&
     // With a grid free of inverted hexes in hand (retrying for a better worst hex), a grid whose folds survive
     // the untangling is discarded anyway.
     scaled.Smoothing.StopWhenInverted = bestInverted == 0;
-    // The first grid takes the progress bar to 0.9, a retry only within the last tenth.
-    const double from = attempt == 0 ? 0.0 : 0.9, span = attempt == 0 ? 0.9 : 0.09;
+    // The first grid takes the progress bar to 0.9, the four retries a fortieth each after it.
+    const double from = attempt == 0 ? 0.0 : 0.9 + 0.025 * (attempt - 1), span = attempt == 0 ? 0.9 : 0.025;
     HexMesherResult result = MeshPolycubeOnce(
       input, polycube, labels, scaled, [&](double f) { ReportProgress(progress, from + span * f); });
     ++attempt;

@@ -127,8 +127,15 @@ double SoftMinimumOf(const std::vector<double>& samples)
 } // namespace
 
 int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, const MeshTopology& topology,
-  const HexSmoothingParameters& parameters, const ProgressCallback& progress)
+  const HexSmoothingParameters& parameters, const ProgressCallback& callerProgress)
 {
+  // The optimization of the worst hexes runs again inside each relaxation round, whose share of the bar comes
+  // after its own: the bar shows the furthest point reached, so that it never moves back.
+  double furthest = 0.0;
+  const ProgressCallback progress = [&](double f) {
+    furthest = std::max(furthest, f);
+    ReportProgress(callerProgress, furthest);
+  };
   const int np = mesh.NumberOfPoints();
   const CompressedRows hexes = VertexHexes(mesh);
   const CompressedRows neighbours = HexVertexNeighbors(mesh);

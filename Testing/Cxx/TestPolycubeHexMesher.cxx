@@ -182,7 +182,13 @@ void TestCADCylinder()
   // cylinder from the first grid, none inverted, within 3% of the diagonal (the rims are rounded at the cells'
   // scale) and 5% of the volume (measured 2.4% and 1.5%).
   vtkSmartPointer<vtkPolyData> input = filtertesting::CADCylinder(48);
-  const Measured m = Measure(HexMesh(input));
+  vtkNew<filtertesting::ProgressRecorder> progress;
+  const Measured m = Measure(HexMesh(input, [&](vtkPolycubeHexMesher* mesher) {
+    mesher->AddObserver(vtkCommand::ProgressEvent, progress);
+  }));
+  // The progress bar never moves back, though the smoothing's optimization runs again in its relaxation rounds.
+  CHECK(std::is_sorted(progress->Values.begin(), progress->Values.end()));
+  CHECK(!progress->Values.empty() && progress->Values.back() == 1.0);
   vtkUnstructuredGrid* mesh = m.Mesh;
   const double volume = SurfaceVolume(input);
   std::cout << "CAD cylinder: " << mesh->GetNumberOfCells() << " hexes, scaled Jacobian min "
@@ -269,19 +275,25 @@ void TestCellSize(const std::string& data)
 void TestAcceptableScaledJacobian(const std::string& data)
 {
   // At h = 0.06; a negative threshold leaves the filter's default.
-  auto mesh = [](vtkPolyData* surface, double acceptable = -1.0) {
-    return HexMesh(surface, [acceptable](vtkPolycubeHexMesher* m) {
+  vtkNew<filtertesting::ProgressRecorder> progress;
+  auto mesh = [&progress](vtkPolyData* surface, double acceptable = -1.0) {
+    progress->Values.clear();
+    return HexMesh(surface, [acceptable, &progress](vtkPolycubeHexMesher* m) {
       m->SetCellSize(0.06);
       if (acceptable >= 0.0)
       {
         m->SetAcceptableScaledJacobian(acceptable);
       }
+      m->AddObserver(vtkCommand::ProgressEvent, progress);
     });
   };
   auto lBlock = filtertesting::ReadSurface(data + "/l_block.vtp");
   auto first = mesh(lBlock);
   auto onlyInverted = mesh(lBlock, 0.0);
   auto unreachable = mesh(lBlock, 1.0);
+  // Five grids, and the progress bar never moves back.
+  CHECK(std::is_sorted(progress->Values.begin(), progress->Values.end()));
+  CHECK(!progress->Values.empty() && progress->Values.back() == 1.0);
   std::cout << "l_block at h = 0.06: worst hex " << Field(first, "MinScaledJacobian") << " in 1 grid; asking for 1: "
             << Field(unreachable, "MinScaledJacobian") << " after " << Field(unreachable, "GridAttempts")
             << " grids (cell " << Field(unreachable, "CellSize") << " against " << Field(first, "CellSize") << ")\n";
