@@ -135,7 +135,7 @@ bool ExtractCheckedSurface(vtkAlgorithm* self, vtkPolyData* input, CheckedSurfac
 int RefineCheckedSurface(vtkAlgorithm* self, CheckedSurface& surface, double maximumFraction)
 {
   // Most surfaces are left alone: the check alone, without the copies a refinement starts with.
-  if (maximumFraction >= 1.0 || LargestRingAreaFraction(surface.Mesh, *surface.Topology) <= maximumFraction)
+  if (maximumFraction >= 1.0 || RingsAreLocal(surface.Mesh, *surface.Topology, maximumFraction))
   {
     return 0;
   }

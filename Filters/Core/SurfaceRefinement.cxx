@@ -156,6 +156,40 @@ double LargestRingAreaFraction(const TriangleMesh& mesh, const MeshTopology& top
   return fraction.empty() ? 0.0 : *std::max_element(fraction.begin(), fraction.end());
 }
 
+bool RingsAreLocal(const TriangleMesh& mesh, const MeshTopology& topology, double maximumFraction)
+{
+  static_assert(RefinementRings == 2, "the bound below is that of two rings");
+  std::vector<double> star(mesh.NumberOfPoints(), 0.0);
+  double total = 0.0;
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    const double area = TriangleArea(mesh, t);
+    total += area;
+    for (int v : mesh.Triangles[t])
+    {
+      star[v] += area;
+    }
+  }
+  // Per vertex, the area of the stars of it and its neighbours; a triangle's two-ring is within its corners' sum.
+  const CompressedRows& neighbours = topology.GetVertexNeighbors();
+  std::vector<double> around(mesh.NumberOfPoints(), 0.0);
+  for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    around[v] = star[v];
+    for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
+    {
+      around[v] += star[*w];
+    }
+  }
+  bool bounded = true;
+  for (int t = 0; t < mesh.NumberOfTriangles() && bounded; ++t)
+  {
+    const Triangle& c = mesh.Triangles[t];
+    bounded = around[c[0]] + around[c[1]] + around[c[2]] <= maximumFraction * total;
+  }
+  return bounded || LargestRingAreaFraction(mesh, topology) <= maximumFraction;
+}
+
 RefinedSurface RefineToLocalRings(const TriangleMesh& mesh, const MeshTopology& topology, double maximumFraction,
   int maxRounds, int maxTriangles)
 {

@@ -38,6 +38,13 @@ constexpr int RefinementRings = 2;
 /// The largest fraction of the surface's area covered by one triangle together with its `rings` rings.
 double LargestRingAreaFraction(const TriangleMesh& mesh, const MeshTopology& topology, int rings = RefinementRings);
 
+/**
+ * Whether LargestRingAreaFraction(mesh, topology) ≤ `maximumFraction`, decided where it can be by a bound that
+ * costs a pass over the vertices' neighbours instead of the rings: a triangle's two-ring lies in the stars of its
+ * corners and of their neighbours (the vertices of its one-ring).
+ */
+bool RingsAreLocal(const TriangleMesh& mesh, const MeshTopology& topology, double maximumFraction);
+
 struct RefinedSurface
 {
   TriangleMesh Mesh;

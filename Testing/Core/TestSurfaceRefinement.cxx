@@ -8,7 +8,8 @@
 // - still a closed, manifold, outward surface (PrepareSurface) with the Euler characteristic 2;
 // - every 2-ring at most 10% (recomputed), and, within planes, Delaunay: the opposite angles of every edge
 //   between coplanar triangles sum to at most π;
-// - deterministic, and a no-op (Rounds 0, the same mesh) where the rings are local already (an icosphere).
+// - deterministic, and a no-op (Rounds 0, the same mesh) where the rings are local already (an icosphere);
+// - RingsAreLocal, the filter's quick check, agrees with the rings on five meshes and four fractions.
 // The polycube of the raw cylinder, in world axes, gives 20 cap triangles the side's labels and maps one to 1.5%
 // of its area. That of the refined one labels every cap triangle ±z, the cylinder's axis, and keeps every
 // triangle above a tenth of its area (0.54), more than ten times the raw one's smallest ratio.
@@ -213,6 +214,17 @@ int main()
   CHECK_EQUAL(unchanged.Flips, 0);
   CHECK(unchanged.Mesh.Points == sphere.Points);
   CHECK(unchanged.Mesh.Triangles == sphere.Triangles);
+  // RingsAreLocal answers as the rings do, by its bound (the icosphere) or by the rings (the others).
+  std::vector<int> gridLabels;
+  const TriangleMesh grid = testmeshes::GridBox(4, 1.0, 1.0, 1.0, gridLabels);
+  for (const TriangleMesh* m : { &sphere, &grid, &cube, &cylinder, &mesh })
+  {
+    const MeshTopology t(*m);
+    for (double fraction : { 0.02, 0.05, 0.1, 0.5 })
+    {
+      CHECK_EQUAL(RingsAreLocal(*m, t, fraction), LargestRingAreaFraction(*m, t) <= fraction);
+    }
+  }
   // The cube's rings cover all of it, a fraction of 1 up to rounding: 1 still means never.
   CHECK_EQUAL(RefineToLocalRings(cube, MeshTopology(cube), 1.0).Rounds, 0);
   CHECK(RefineToLocalRings(cube, MeshTopology(cube), 0.1).Rounds > 0);
