@@ -1,5 +1,7 @@
 #include "SurfaceRefinement.h"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -62,32 +64,16 @@ std::vector<std::pair<int, double>> MidpointSource(const RefinedSurface& s, int 
   return merged;
 }
 
-Vec3 Sub(const Vec3& a, const Vec3& b)
+Eigen::Vector3d At(const Vec3& p)
 {
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-
-Vec3 Cross(const Vec3& a, const Vec3& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-
-double Dot(const Vec3& a, const Vec3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-Vec3 Unit(const Vec3& a)
-{
-  const double n = std::sqrt(Dot(a, a));
-  return { a[0] / n, a[1] / n, a[2] / n };
+  return Eigen::Vector3d(p[0], p[1], p[2]);
 }
 
 // The angle at p of the triangle p, q, r.
-double Angle(const Vec3& p, const Vec3& q, const Vec3& r)
+double Angle(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& r)
 {
-  const Vec3 u = Sub(q, p), v = Sub(r, p);
-  return std::atan2(std::sqrt(Dot(Cross(u, v), Cross(u, v))), Dot(u, v));
+  const Eigen::Vector3d u = q - p, v = r - p;
+  return std::atan2(u.cross(v).norm(), u.dot(v));
 }
 } // namespace
 
@@ -127,15 +113,16 @@ int FlipCoplanarEdges(TriangleMesh& mesh)
       {
         continue;
       }
-      const std::vector<Vec3>& p = mesh.Points;
-      const Vec3 n1 = Unit(Cross(Sub(p[x], p[a]), Sub(p[y], p[a])));
-      const Vec3 n2 = Unit(Cross(Sub(p[y], p[b]), Sub(p[x], p[b])));
-      if (Dot(n1, n2) < 1.0 - Coplanar || Angle(p[a], p[x], p[y]) + Angle(p[b], p[y], p[x]) <= std::acos(-1.0) + NotCocircular)
+      const Eigen::Vector3d pa = At(mesh.Points[a]), pb = At(mesh.Points[b]);
+      const Eigen::Vector3d px = At(mesh.Points[x]), py = At(mesh.Points[y]);
+      const Eigen::Vector3d n1 = (px - pa).cross(py - pa).normalized();
+      const Eigen::Vector3d n2 = (py - pb).cross(px - pb).normalized();
+      if (n1.dot(n2) < 1.0 - Coplanar || Angle(pa, px, py) + Angle(pb, py, px) <= std::acos(-1.0) + NotCocircular)
       {
         continue;
       }
       // The quad a, x, b, y must be convex for the new triangles (a, x, b) and (a, b, y) to keep the orientation.
-      if (Dot(Cross(Sub(p[x], p[a]), Sub(p[b], p[a])), n1) <= 0.0 || Dot(Cross(Sub(p[b], p[a]), Sub(p[y], p[a])), n1) <= 0.0)
+      if ((px - pa).cross(pb - pa).dot(n1) <= 0.0 || (pb - pa).cross(py - pa).dot(n1) <= 0.0)
       {
         continue;
       }

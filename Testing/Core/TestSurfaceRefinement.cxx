@@ -13,6 +13,7 @@
 // The polycube of the raw cylinder, in world axes, gives 20 cap triangles the side's labels and maps one to 1.5%
 // of its area. That of the refined one labels every cap triangle ±z, the cylinder's axis, and keeps every
 // triangle above a tenth of its area (0.54), more than ten times the raw one's smallest ratio.
+#include "Curvature.h"
 #include "Polycube.h"
 #include "SurfaceCheck.h"
 #include "SurfaceRefinement.h"
@@ -52,17 +53,6 @@ TriangleMesh CADCylinder(int n, double radius, double height)
   return mesh;
 }
 
-Vec3 Normal(const TriangleMesh& mesh, int t)
-{
-  const Vec3& a = mesh.Points[mesh.Triangles[t][0]];
-  const Vec3& b = mesh.Points[mesh.Triangles[t][1]];
-  const Vec3& c = mesh.Points[mesh.Triangles[t][2]];
-  const Vec3 u{ b[0] - a[0], b[1] - a[1], b[2] - a[2] }, v{ c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-  const Vec3 n{ u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
-  const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  return { n[0] / length, n[1] / length, n[2] / length };
-}
-
 double Dot(const Vec3& a, const Vec3& b)
 {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -74,17 +64,6 @@ double TotalArea(const TriangleMesh& mesh)
   for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
   {
     sum += TriangleArea(mesh, t);
-  }
-  return sum;
-}
-
-double Volume(const TriangleMesh& mesh)
-{
-  double sum = 0.0;
-  for (const Triangle& t : mesh.Triangles)
-  {
-    const Vec3 &a = mesh.Points[t[0]], &b = mesh.Points[t[1]], &c = mesh.Points[t[2]];
-    sum += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
   }
   return sum;
 }
@@ -148,10 +127,11 @@ int main()
     worstWeight = std::max(worstWeight, std::abs(sum - 1.0));
     worstPoint = std::max(worstPoint, Distance(combined, mesh.Points[p]));
   }
+  const std::vector<Vec3> inputNormals = TriangleNormals(cylinder), normals = TriangleNormals(mesh);
   for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
   {
     const int source = refined.SourceTriangle[t];
-    const Vec3 n = Normal(cylinder, source);
+    const Vec3& n = inputNormals[source];
     const Vec3& origin = cylinder.Points[cylinder.Triangles[source][0]];
     for (int v : mesh.Triangles[t])
     {
@@ -164,7 +144,7 @@ int main()
   CHECK(worstPoint < 1e-14);
   CHECK(worstPlane < 1e-14);
   CHECK_NEAR(TotalArea(mesh), TotalArea(cylinder), 1e-12 * TotalArea(cylinder));
-  CHECK_NEAR(Volume(mesh), Volume(cylinder), 1e-12 * Volume(cylinder));
+  CHECK_NEAR(SignedVolume(mesh), SignedVolume(cylinder), 1e-12 * SignedVolume(cylinder));
 
   // A closed, manifold, outward surface of the same topology.
   TriangleMesh checked;
@@ -182,7 +162,7 @@ int main()
   for (int e = 0; e < refinedTopology.NumberOfEdges(); ++e)
   {
     const int t1 = edgeTriangles.RowBegin(e)[0], t2 = edgeTriangles.RowBegin(e)[1];
-    if (Dot(Normal(mesh, t1), Normal(mesh, t2)) < 1.0 - 1e-12)
+    if (Dot(normals[t1], normals[t2]) < 1.0 - 1e-12)
     {
       continue;
     }
@@ -243,10 +223,11 @@ int main()
   CHECK(rawRatio < 0.1 * fineRatio);
   // Cap triangles labelled with a side's label.
   auto offAxisCaps = [](const TriangleMesh& m, const PolycubeResult& r) {
+    const std::vector<Vec3> n = TriangleNormals(m);
     int count = 0;
     for (int t = 0; t < m.NumberOfTriangles(); ++t)
     {
-      count += std::abs(Normal(m, t)[2]) > 0.999 && r.Labels[t] / 2 != 2 ? 1 : 0;
+      count += std::abs(n[t][2]) > 0.999 && r.Labels[t] / 2 != 2 ? 1 : 0;
     }
     return count;
   };
