@@ -27,6 +27,7 @@ namespace
 // Above this fraction of folded triangles the labeling is wrong at large, and the patch untangling would
 // only spend time.
 constexpr double MaxPatchFlippedFraction = 0.02;
+constexpr int MinPatchableFlips = 50;
 constexpr int LengthRounds = 3;
 constexpr int MaxRelabelFlipped = 120;
 constexpr int MaxRelabelTrials = 16;
@@ -57,11 +58,13 @@ constexpr int FallbackSmoothingIterations[] = { 10, 30, 90, 270 };
 constexpr double PoseJitterDegrees = 2.0;
 constexpr double SamePoseDegrees = 0.5;
 constexpr double RadiansPerDegree = 3.14159265358979323846 / 180.0;
+// A tip's cap (CapTips) covers this many times MinimumChartArea, so that the repair never merges it away.
+constexpr double CapAreaFactor = 4.0;
 
 // The most folded triangles that the patch stage takes on.
 int PatchableFlips(int triangles)
 {
-  return static_cast<int>(MaxPatchFlippedFraction * triangles);
+  return std::max(MinPatchableFlips, static_cast<int>(MaxPatchFlippedFraction * triangles));
 }
 
 // Holds the polycube surface `x` except within `rings` vertex rings of the triangles whose label changed.
@@ -175,42 +178,79 @@ struct PassState
   PolycubeSurface Surface;
 };
 
-// The CVT labeling of every triangle, or, with pre-segments, of each segment on its own (the paper's §4).
-std::vector<int> LabelTriangles(const Eigen::MatrixXd& normals, const CompressedRows& rings,
-  const std::vector<int>& segments, const CVTParameters& cvt, const ProgressCallback& progress, int& iterations)
+// The CVT labeling of `normals`, run again without the generators that strayed (StrayLabels) while some do.
+std::vector<int> LabelWithoutStrays(const Eigen::MatrixXd& normals, const CompressedRows& rings,
+  const CompressedRows& edgeNeighbours, const std::vector<double>& areas, const CVTParameters& cvt,
+  const ProgressCallback& progress, int& iterations)
+{
+  std::vector<char> excluded(6, 0);
+  CVTResult labeling = LabelByCVT(normals, rings, cvt, progress);
+  iterations = labeling.Iterations;
+  for (int run = 0; run < 5; ++run)
+  {
+    const std::vector<char> stray = StrayLabels(edgeNeighbours, areas, normals, labeling.Labels);
+    if (std::find(stray.begin(), stray.end(), 1) == stray.end())
+    {
+      break;
+    }
+    for (int label = 0; label < 6; ++label)
+    {
+      excluded[label] = excluded[label] || stray[label];
+    }
+    labeling = LabelByCVT(normals, rings, cvt, {}, excluded);
+    iterations += labeling.Iterations;
+  }
+  return labeling.Labels;
+}
+
+// The CVT labeling of every triangle, or, with pre-segments, of each segment on its own (the paper's §4); then the
+// caps of tips (CapTips).
+std::vector<int> LabelTriangles(const TriangleMesh& mesh, const MeshTopology& topology,
+  const std::vector<double>& areas, const Eigen::MatrixXd& normals, const CompressedRows& rings,
+  const std::vector<int>& segments, const CVTParameters& cvt, double capFraction, const ProgressCallback& progress,
+  int& iterations)
 {
   const int nt = static_cast<int>(normals.rows());
+  const CompressedRows& edgeNeighbours = topology.GetTriangleEdgeNeighbors();
+  std::vector<int> labels;
   if (segments.empty())
   {
-    const CVTResult labeling = LabelByCVT(normals, rings, cvt, [&](double f) { ReportProgress(progress, 0.5 * f); });
-    iterations = labeling.Iterations;
-    return labeling.Labels;
+    labels = LabelWithoutStrays(normals, rings, edgeNeighbours, areas, cvt,
+      [&](double f) { ReportProgress(progress, 0.5 * f); }, iterations);
   }
-  std::vector<int> labels(nt, 0);
-  std::map<int, std::vector<int>> members;
-  for (int t = 0; t < nt; ++t)
+  else
   {
-    members[segments[t]].push_back(t);
-  }
-  int done = 0;
-  iterations = 0;
-  for (const auto& segment : members)
-  {
-    std::vector<int> local(nt, -1);
-    Eigen::MatrixXd part(static_cast<Eigen::Index>(segment.second.size()), 3);
-    for (size_t i = 0; i < segment.second.size(); ++i)
+    labels.assign(nt, 0);
+    std::map<int, std::vector<int>> members;
+    for (int t = 0; t < nt; ++t)
     {
-      local[segment.second[i]] = static_cast<int>(i);
-      part.row(static_cast<Eigen::Index>(i)) = normals.row(segment.second[i]);
+      members[segments[t]].push_back(t);
     }
-    const CVTResult labeling = LabelByCVT(part, RestrictRings(rings, segment.second, local), cvt);
-    for (size_t i = 0; i < segment.second.size(); ++i)
+    int done = 0;
+    iterations = 0;
+    for (const auto& segment : members)
     {
-      labels[segment.second[i]] = labeling.Labels[i];
+      std::vector<int> local(nt, -1);
+      Eigen::MatrixXd part(static_cast<Eigen::Index>(segment.second.size()), 3);
+      std::vector<double> partAreas(segment.second.size());
+      for (size_t i = 0; i < segment.second.size(); ++i)
+      {
+        local[segment.second[i]] = static_cast<int>(i);
+        part.row(static_cast<Eigen::Index>(i)) = normals.row(segment.second[i]);
+        partAreas[i] = areas[segment.second[i]];
+      }
+      int partIterations = 0;
+      const std::vector<int> partLabels = LabelWithoutStrays(part, RestrictRings(rings, segment.second, local),
+        RestrictRings(edgeNeighbours, segment.second, local), partAreas, cvt, {}, partIterations);
+      for (size_t i = 0; i < segment.second.size(); ++i)
+      {
+        labels[segment.second[i]] = partLabels[i];
+      }
+      iterations = std::max(iterations, partIterations);
+      ReportProgress(progress, 0.5 * (++done) / members.size());
     }
-    iterations = std::max(iterations, labeling.Iterations);
-    ReportProgress(progress, 0.5 * (++done) / members.size());
   }
+  CapTips(mesh, topology, areas, normals, capFraction, labels);
   return labels;
 }
 
@@ -442,7 +482,8 @@ PolycubeResult ConstructPolycubeOn(const TriangleMesh& mesh, const SurfaceConnec
   };
   auto start = std::chrono::steady_clock::now();
   PassState state;
-  state.Labels = LabelTriangles(normals, connectivity.Rings, segments, cvt, progress, result.CVTIterations);
+  state.Labels = LabelTriangles(mesh, topology, triangles.ElementWeights, normals, connectivity.Rings, segments, cvt,
+    CapAreaFactor * parameters.MinimumChartArea, progress, result.CVTIterations);
   result.LabelingSeconds = since(start);
   state.Check = CheckLabeling(mesh, topology, triangles, state.Labels);
   result.CVTCharts = state.Check.NumberOfCharts;

@@ -36,16 +36,149 @@ int NearestLabel(const Eigen::Vector3d& direction)
 }
 
 CVTResult LabelByCVT(const Eigen::MatrixXd& normals, const CompressedRows& rings, const CVTParameters& parameters,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress, const std::vector<char>& excluded)
 {
-  Eigen::MatrixXd generators(6, 3);
+  std::vector<int> kept;
   for (int k = 0; k < 6; ++k)
   {
-    generators.row(k) = LabelDirection(k).transpose();
+    if (excluded.empty() || !excluded[k])
+    {
+      kept.push_back(k);
+    }
+  }
+  Eigen::MatrixXd generators(static_cast<Eigen::Index>(kept.size()), 3);
+  for (size_t i = 0; i < kept.size(); ++i)
+  {
+    generators.row(static_cast<Eigen::Index>(i)) = LabelDirection(kept[i]).transpose();
   }
   CVTParameters unit = parameters;
   unit.UnitGenerators = true;
-  return BoundaryEnhancedCVT(normals, rings, generators, unit, progress);
+  CVTResult result = BoundaryEnhancedCVT(normals, rings, generators, unit, progress);
+  if (kept.size() < 6)
+  {
+    for (int& label : result.Labels)
+    {
+      label = kept[label];
+    }
+    Eigen::MatrixXd all = Eigen::MatrixXd::Zero(6, 3);
+    for (size_t i = 0; i < kept.size(); ++i)
+    {
+      all.row(kept[i]) = result.Generators.row(static_cast<Eigen::Index>(i));
+    }
+    result.Generators = all;
+  }
+  return result;
+}
+
+std::vector<char> StrayLabels(const CompressedRows& edgeNeighbours, const std::vector<double>& areas,
+  const Eigen::MatrixXd& normals, const std::vector<int>& labels)
+{
+  const int nt = static_cast<int>(labels.size());
+  std::vector<int> charts;
+  const int count = LabelComponents(edgeNeighbours, labels, charts);
+  std::vector<Eigen::Vector3d> mean(count, Eigen::Vector3d::Zero());
+  std::vector<double> area(count, 0.0);
+  std::vector<int> chartLabel(count);
+  double total = 0.0;
+  for (int t = 0; t < nt; ++t)
+  {
+    area[charts[t]] += areas[t];
+    mean[charts[t]] += areas[t] * normals.row(t).transpose();
+    chartLabel[charts[t]] = labels[t];
+    total += areas[t];
+  }
+  const double cos60 = 0.5;
+  std::vector<char> stray(6, 0);
+  for (int c = 0; c < count; ++c)
+  {
+    const double norm = mean[c].norm();
+    if (area[c] >= LargeChartFraction * total && norm > 0.0 &&
+      mean[c].dot(LabelDirection(chartLabel[c])) < cos60 * norm && NearestLabel(mean[c]) != chartLabel[c])
+    {
+      stray[chartLabel[c]] = 1;
+    }
+  }
+  return stray;
+}
+
+int CapTips(const TriangleMesh& mesh, const MeshTopology& topology, const std::vector<double>& areas,
+  const Eigen::MatrixXd& normals, double capFraction, std::vector<int>& labels)
+{
+  const int nt = static_cast<int>(labels.size());
+  const double total = std::accumulate(areas.begin(), areas.end(), 0.0);
+  const CompressedRows& vertexTriangles = topology.GetVertexTriangles();
+  std::vector<char> capped(nt, 0), seen(nt, 0);
+  int caps = 0;
+  for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    bool present[6] = { false, false, false, false, false, false };
+    bool nearCap = false;
+    Eigen::Vector3d fan = Eigen::Vector3d::Zero();
+    for (const int* t = vertexTriangles.RowBegin(v); t != vertexTriangles.RowEnd(v); ++t)
+    {
+      present[labels[*t]] = true;
+      nearCap = nearCap || capped[*t];
+      fan += areas[*t] * normals.row(*t).transpose();
+    }
+    if (nearCap || !(fan.norm() > 0.0))
+    {
+      continue;
+    }
+    const int cap = NearestLabel(fan);
+    bool tip = true;
+    for (int label = 0; label < 6; ++label)
+    {
+      tip = tip && present[label] == (Axis(label) != Axis(cap));
+    }
+    if (!tip)
+    {
+      continue;
+    }
+    // Ring by ring: the triangles sharing a vertex with the cap so far.
+    std::vector<int> front(vertexTriangles.RowBegin(v), vertexTriangles.RowEnd(v)), region;
+    for (int t : front)
+    {
+      seen[t] = 1;
+    }
+    double area = 0.0;
+    while (!front.empty() && area < capFraction * total)
+    {
+      std::vector<int> next;
+      for (int t : front)
+      {
+        region.push_back(t);
+        area += areas[t];
+        for (int w : mesh.Triangles[t])
+        {
+          for (const int* u = vertexTriangles.RowBegin(w); u != vertexTriangles.RowEnd(w); ++u)
+          {
+            if (!seen[*u])
+            {
+              seen[*u] = 1;
+              next.push_back(*u);
+            }
+          }
+        }
+      }
+      std::sort(next.begin(), next.end());
+      front.swap(next);
+    }
+    for (int t : region)
+    {
+      labels[t] = cap;
+      capped[t] = 1;
+    }
+    for (int t : front)
+    {
+      seen[t] = 0;
+    }
+    for (int t : region)
+    {
+      seen[t] = 0;
+    }
+    ++caps;
+  }
+  return caps;
 }
 
 namespace

@@ -37,10 +37,34 @@ int NearestLabel(const Eigen::Vector3d& direction);
 /**
  * Labels every triangle by the CVT of Eq. (3) on its label-space normal (one row of `normals` per triangle),
  * generators starting at ±X, ±Y, ±Z, dist² = ‖x − c‖² + λ ñ over `rings` (triangle ω-rings), unit generators.
- * @return the CVT result; Labels are the polycube labels.
+ * @param excluded per label 0..5, nonzero for a label that gets no generator (StrayLabels); empty: none.
+ * @return the CVT result; Labels are the polycube labels, Generators has a row per label (excluded ones zero).
  */
 CVTResult LabelByCVT(const Eigen::MatrixXd& normals, const CompressedRows& rings, const CVTParameters& parameters,
-  const ProgressCallback& progress = {});
+  const ProgressCallback& progress = {}, const std::vector<char>& excluded = {});
+
+/**
+ * The labels whose generator strayed: where no normal is near a label's direction (the apex side of a cone
+ * pointing +X), the CVT's centroid update drags that generator to normals far from it (+X then takes a quadrant
+ * of the cone's side, between +Y and +Z). Such a label holds a chart of at least 5% of the area (smaller ones
+ * the repair merges away) whose area-weighted mean normal is more than 60° from the label and nearest another.
+ * The CVT is then run again without those generators; the polycube face they were meant for, if the shape
+ * needs it, comes from CapTips.
+ * @param edgeNeighbours the triangles' edge neighbours (MeshTopology::GetTriangleEdgeNeighbors()).
+ * @return per label 0..5, 1 when it strayed.
+ */
+std::vector<char> StrayLabels(const CompressedRows& edgeNeighbours, const std::vector<double>& areas,
+  const Eigen::MatrixXd& normals, const std::vector<int>& labels);
+
+/**
+ * Gives the polycube the faces that no normal asks for, at tips: a vertex where charts of all four labels of
+ * two axes meet and none of the third axis d, while its triangles face ±d on average (the apex of a cone or a
+ * pyramid). The triangles nearest the tip, added a vertex ring at a time, take that ±d label until they cover
+ * `capFraction` of the area. A vertex next to a cap already made is not a tip again.
+ * @return the number of caps made.
+ */
+int CapTips(const TriangleMesh& mesh, const MeshTopology& topology, const std::vector<double>& areas,
+  const Eigen::MatrixXd& normals, double capFraction, std::vector<int>& labels);
 
 /// What the validity conditions found.
 struct LabelingCheck

@@ -108,6 +108,53 @@ inline TriangleMesh Cylinder(int n, int m, double radius, double height)
   return mesh;
 }
 
+/// Closed cone along +x: the base, a disc of `radius` at x = 0, and the side up to the apex at x = height, each
+/// with m rings of n vertices (the base's centre and the apex besides), outward. With `warp` > 0 the vertices
+/// crowd towards azimuth 0 (u + warp · sin u for u evenly spaced), as on a tessellation that is not symmetric.
+inline TriangleMesh Cone(int n, int m, double radius, double height, double warp = 0.0)
+{
+  TriangleMesh mesh;
+  const double pi = std::acos(-1.0);
+  auto ring = [&](double x, double r) {
+    const int first = static_cast<int>(mesh.Points.size());
+    for (int i = 0; i < n; ++i)
+    {
+      const double even = 2 * pi * i / n, u = even - warp * std::sin(even);
+      mesh.Points.push_back({ x, r * std::cos(u), r * std::sin(u) });
+    }
+    return first;
+  };
+  // Rings from the rim inwards, side (towards the apex) or base (towards the centre); then their tip.
+  auto sheet = [&](bool side) {
+    std::vector<int> rings{ 0 };
+    for (int j = 1; j < m; ++j)
+    {
+      rings.push_back(ring(side ? height * j / m : 0.0, radius * (m - j) / m));
+    }
+    const int tip = static_cast<int>(mesh.Points.size());
+    mesh.Points.push_back({ side ? height : 0.0, 0.0, 0.0 });
+    for (int j = 0; j < m; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        const int a = rings[j] + i, b = rings[j] + (i + 1) % n;
+        if (j + 1 == m)
+        {
+          mesh.Triangles.push_back(side ? polycubehex::Triangle{ a, b, tip } : polycubehex::Triangle{ a, tip, b });
+          continue;
+        }
+        const int c = rings[j + 1] + (i + 1) % n, d = rings[j + 1] + i;
+        mesh.Triangles.push_back(side ? polycubehex::Triangle{ a, b, c } : polycubehex::Triangle{ a, c, b });
+        mesh.Triangles.push_back(side ? polycubehex::Triangle{ a, c, d } : polycubehex::Triangle{ a, d, c });
+      }
+    }
+  };
+  ring(0.0, radius);
+  sheet(true);
+  sheet(false);
+  return mesh;
+}
+
 /// Torus as an n x m periodic grid, every quad cut along the same diagonal: every vertex has valence 6.
 inline TriangleMesh RegularTorus(int n, int m)
 {

@@ -2,12 +2,15 @@
 // a box speckled with spikes and islands; the repair leaves the box: 6 charts, 8 corners, valid. And the repair
 // and the check give the same labels, counts and corners as plain versions of them (every triangle swept every
 // time, chart adjacency in ordered maps and sets), on that sphere and on scattered labels of a subdivided box.
+// On a cone, the labels that no normal asks for: the stray generator and the apex's cap (TestCone).
+#include "Curvature.h"
 #include "PolycubeLabeling.h"
 #include "SegmentConnectivity.h"
 #include "TestHarness.h"
 #include "TestMeshes.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <numeric>
@@ -178,6 +181,114 @@ void CheckAgainstPlain(const TriangleMesh& mesh, const MeshTopology& topology, c
   CHECK_EQUAL(check.NumberOfCorners, static_cast<int>(std::count(corner.begin(), corner.end(), 1)));
 }
 
+// A cone pointing +x (radius 0.8, height 2): its side's normals lie atan(0.8 / 2) = 21.8° from the radial direction,
+// 68.2° from +x, so no normal is near +x. A +x chart on the side (what the CVT's +x generator does when it strays,
+// as on vtkConeSource's tessellation: TestGHBECVTPolycube) is found by StrayLabels; without that generator the CVT
+// labels the side ±y, ±z by quadrant and the base −x; the apex is then a tip where all four side labels meet,
+// whose cap gives the box of the cone: 6 charts, 8 corners, valid.
+void TestCone()
+{
+  const TriangleMesh cone = testmeshes::Cone(64, 12, 0.8, 2.0);
+  const MeshTopology topology(cone);
+  const WeightedGraph triangles = TriangleGraph(cone, topology);
+  const std::vector<Vec3> worldNormals = TriangleNormals(cone);
+  const int nt = cone.NumberOfTriangles();
+  Eigen::MatrixXd normals(nt, 3);
+  for (int t = 0; t < nt; ++t)
+  {
+    normals.row(t) = Eigen::RowVector3d(worldNormals[t][0], worldNormals[t][1], worldNormals[t][2]);
+  }
+  const CompressedRows& edgeNeighbours = topology.GetTriangleEdgeNeighbors();
+  const double pi = std::acos(-1.0);
+  auto azimuth = [&](int t) { return std::atan2(normals(t, 2), normals(t, 1)) * 180.0 / pi; };
+  std::vector<int> strayed(nt);
+  for (int t = 0; t < nt; ++t)
+  {
+    const bool quadrant = normals(t, 0) > 0.0 && azimuth(t) > 0.0 && azimuth(t) < 90.0;
+    strayed[t] = quadrant ? 0 : NearestLabel(normals.row(t).transpose());
+  }
+  const std::vector<char> stray = StrayLabels(edgeNeighbours, triangles.ElementWeights, normals, strayed);
+  CHECK(stray == std::vector<char>({ 1, 0, 0, 0, 0, 0 }));
+  // A small chart far from its label is the repair's, not a stray: an eighth of the quadrant is under 5% of the area.
+  for (int t = 0; t < nt; ++t)
+  {
+    strayed[t] = strayed[t] == 0 && azimuth(t) > 11.25 ? NearestLabel(normals.row(t).transpose()) : strayed[t];
+  }
+  CHECK(StrayLabels(edgeNeighbours, triangles.ElementWeights, normals, strayed) == std::vector<char>(6, 0));
+
+  const CompressedRows rings = topology.TriangleRings(2);
+  CVTParameters cvt;
+  cvt.Eta = 0.4;
+  std::vector<int> labels = LabelByCVT(normals, rings, cvt, {}, stray).Labels;
+  CHECK(StrayLabels(edgeNeighbours, triangles.ElementWeights, normals, labels) == std::vector<char>(6, 0));
+  int offQuadrant = 0;
+  for (int t = 0; t < nt; ++t)
+  {
+    CHECK(labels[t] != 0);
+    // Away from the quadrants' borders (5° of azimuth), every side triangle has its nearest label.
+    const double fromBorder = std::abs(std::remainder(azimuth(t) - 45.0, 90.0));
+    offQuadrant += normals(t, 0) > 0.0 && fromBorder > 5.0 && labels[t] != NearestLabel(normals.row(t).transpose());
+  }
+  std::cout << "cone: " << offQuadrant << " side triangles off their quadrant's label\n";
+  CHECK_EQUAL(offQuadrant, 0);
+
+  // Ring by ring from the apex: the fan (1/12 of the way to the rim, (1/12)² of the side's area, 0.51% of the
+  // whole) is below the cap's 0.8%, the second ring reaches (2/12)² = 2.0%: the cap is the side within 2/12 of
+  // the apex, by similar triangles.
+  const std::vector<int> beforeCaps = labels;
+  const double capFraction = 0.008;
+  CHECK_EQUAL(CapTips(cone, topology, triangles.ElementWeights, normals, capFraction, labels), 1);
+  double total = 0.0, side = 0.0, capArea = 0.0, capOutside = 0.0;
+  for (int t = 0; t < nt; ++t)
+  {
+    total += triangles.ElementWeights[t];
+    side += normals(t, 0) > 0.0 ? triangles.ElementWeights[t] : 0.0;
+    bool near = true;
+    for (int v : cone.Triangles[t])
+    {
+      near = near && cone.Points[v][0] >= 2.0 * 10.0 / 12.0 - 1e-12;
+    }
+    if (labels[t] != beforeCaps[t])
+    {
+      CHECK_EQUAL(labels[t], 0);
+      capArea += triangles.ElementWeights[t];
+      capOutside += near ? 0.0 : triangles.ElementWeights[t];
+    }
+  }
+  std::cout << "cone: cap " << capArea / total << " of the area\n";
+  CHECK(std::abs(capArea - side * 4.0 / 144.0) < 1e-12 * total);
+  CHECK_EQUAL(capOutside, 0.0);
+  RepairLabeling(topology, triangles, 0.002, 50, labels);
+  const LabelingCheck check = CheckLabeling(cone, topology, triangles, labels);
+  CHECK(check.Valid());
+  CHECK_EQUAL(check.NumberOfCharts, 6);
+  CHECK_EQUAL(check.NumberOfCorners, 8);
+  // Once capped, the apex is no tip.
+  CHECK_EQUAL(CapTips(cone, topology, triangles.ElementWeights, normals, capFraction, labels), 0);
+}
+
+// No stray and no tip where every axis has its normals: the icosphere.
+void TestSphereUntouched()
+{
+  const TriangleMesh sphere = testmeshes::Icosphere(3);
+  const MeshTopology topology(sphere);
+  const WeightedGraph triangles = TriangleGraph(sphere, topology);
+  const std::vector<Vec3> worldNormals = TriangleNormals(sphere);
+  Eigen::MatrixXd normals(sphere.NumberOfTriangles(), 3);
+  for (int t = 0; t < sphere.NumberOfTriangles(); ++t)
+  {
+    normals.row(t) = Eigen::RowVector3d(worldNormals[t][0], worldNormals[t][1], worldNormals[t][2]);
+  }
+  CVTParameters cvt;
+  cvt.Eta = 0.4;
+  std::vector<int> labels = LabelByCVT(normals, topology.TriangleRings(2), cvt).Labels;
+  CHECK(StrayLabels(topology.GetTriangleEdgeNeighbors(), triangles.ElementWeights, normals, labels) ==
+    std::vector<char>(6, 0));
+  const std::vector<int> before = labels;
+  CHECK_EQUAL(CapTips(sphere, topology, triangles.ElementWeights, normals, 0.008, labels), 0);
+  CHECK(labels == before);
+}
+
 void Compare(const TriangleMesh& mesh, const std::vector<int>& labels, const char* what)
 {
   const MeshTopology topology(mesh);
@@ -232,5 +343,7 @@ int main()
     l = pick(random) == 0 ? label(random) : l;
   }
   Compare(box, boxLabels, "scattered box");
+  TestCone();
+  TestSphereUntouched();
   return testharness::Finish("TestPolycubeLabeling");
 }

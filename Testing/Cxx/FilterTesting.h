@@ -8,6 +8,7 @@
 #include <vtkAlgorithm.h>
 #include <vtkCleanPolyData.h>
 #include <vtkCommand.h>
+#include <vtkConeSource.h>
 #include <vtkCylinderSource.h>
 #include <vtkDataArray.h>
 #include <vtkDataSet.h>
@@ -37,20 +38,35 @@ namespace filtertesting
 
 // vtkCylinderSource (radius 0.5, height 3, capped) with `sides` sides, triangulated and cleaned as a CAD export's
 // STL would be read: every vertex on a rim, the caps fans of slivers, each side a quad of two slivers.
+inline vtkSmartPointer<vtkPolyData> CADSurface(vtkAlgorithm* source)
+{
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(source->GetOutputPort());
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputConnection(triangles->GetOutputPort());
+  clean->Update();
+  vtkSmartPointer<vtkPolyData> surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->CopyStructure(clean->GetOutput()); // the source's normals and texture coordinates are not the shape's
+  return surface;
+}
+
 inline vtkSmartPointer<vtkPolyData> CADCylinder(int sides)
 {
   vtkNew<vtkCylinderSource> source;
   source->SetResolution(sides);
   source->SetHeight(3.0);
   source->SetRadius(0.5);
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputConnection(source->GetOutputPort());
-  vtkNew<vtkCleanPolyData> clean;
-  clean->SetInputConnection(triangles->GetOutputPort());
-  clean->Update();
-  vtkSmartPointer<vtkPolyData> cylinder = vtkSmartPointer<vtkPolyData>::New();
-  cylinder->CopyStructure(clean->GetOutput()); // the source's normals and texture coordinates are not the shape's
-  return cylinder;
+  return CADSurface(source);
+}
+
+/// vtkConeSource's cone: apex at x = 1, the base at x = −1 (radius 0.8), as Testing/Benchmark/cad.py makes it.
+inline vtkSmartPointer<vtkPolyData> CADCone(int sides)
+{
+  vtkNew<vtkConeSource> source;
+  source->SetResolution(sides);
+  source->SetHeight(2.0);
+  source->SetRadius(0.8);
+  return CADSurface(source);
 }
 
 // `surface` with every vertex moved along its normal by uniform noise of RMS `rms` mean edge lengths (raw

@@ -247,6 +247,51 @@ void TestNoise(const std::string& data)
   CHECK_EQUAL(Field(Build(parabola, true).Labeled, "SmoothingIterations"), 0);
 }
 
+void TestCADCone()
+{
+  // vtkConeSource (32 sides): no normal is near the apex's direction, +x (the side's lie 68° from it). The CVT's +x
+  // generator strays onto the side, so the filter labels again without it, and the apex gets its cap: a valid
+  // box whose +x face is at the apex and whose −x face is the base.
+  vtkSmartPointer<vtkPolyData> cone = filtertesting::CADCone(32);
+  vtkNew<vtkGHBECVTPolycube> filter;
+  filter->SetInputData(cone);
+  filter->Update();
+  vtkPolyData* labeled = filter->GetOutput(0);
+  std::cout << "CAD cone: " << Field(labeled, "NumberOfCharts") << " charts, " << Field(labeled, "NumberOfCorners")
+            << " corners, valid " << Field(labeled, "PolycubeValid") << "\n";
+  CHECK_EQUAL(Field(labeled, "PolycubeValid"), 1);
+  CHECK_EQUAL(Field(labeled, "NumberOfCharts"), 6);
+  CHECK_EQUAL(Field(labeled, "NumberOfCorners"), 8);
+  vtkDataArray* labels = labeled->GetCellData()->GetArray("PolycubeLabel");
+  CHECK(labels != nullptr);
+  if (!labels)
+  {
+    return;
+  }
+  vtkNew<vtkIdList> ids;
+  int apexCells = 0, apexCap = 0, baseCells = 0, baseLabel = 0;
+  for (vtkIdType c = 0; c < labeled->GetNumberOfCells(); ++c)
+  {
+    labeled->GetCellPoints(c, ids);
+    bool apex = false, base = true;
+    for (vtkIdType k = 0; k < 3; ++k)
+    {
+      const double x = labeled->GetPoint(ids->GetId(k))[0];
+      apex = apex || x == 1.0;
+      base = base && x == -1.0;
+    }
+    const int label = static_cast<int>(labels->GetTuple1(c));
+    apexCells += apex;
+    apexCap += apex && label == 0;
+    baseCells += base;
+    baseLabel += base && label == 1;
+  }
+  CHECK(apexCells > 0);
+  CHECK_EQUAL(apexCap, apexCells);
+  CHECK(baseCells > 0);
+  CHECK_EQUAL(baseLabel, baseCells);
+}
+
 void TestCADTessellation()
 {
   // vtkCylinderSource (48 sides, capped, triangulated: 188 triangles, every vertex on a rim): one triangle's
@@ -488,6 +533,7 @@ int main(int argc, char* argv[])
   TestFineMesh(data);
   TestNoise(data);
   TestCADTessellation();
+  TestCADCone();
   TestDeterminismAndErrors(data);
   return testharness::Finish("TestGHBECVTPolycube");
 }

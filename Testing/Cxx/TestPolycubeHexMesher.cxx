@@ -209,6 +209,32 @@ void TestCADCylinder()
   CHECK_EQUAL(m.BoundaryEuler, 2);
 }
 
+void TestCADCone()
+{
+  // vtkConeSource (32 sides), whose polycube needs a face at the apex that no normal asks for (CapTips): a
+  // conforming mesh from the first grid, none inverted. The hexes do not reach into the sharp tip: the apex is
+  // the surface's farthest point from the mesh, 7.9% of the diagonal (measured), against 2.6% for the cylinder's
+  // rims; the tip it cuts off holds a few thousandths of the volume.
+  vtkSmartPointer<vtkPolyData> input = filtertesting::CADCone(32);
+  const Measured m = Measure(HexMesh(input));
+  vtkUnstructuredGrid* mesh = m.Mesh;
+  const double volume = SurfaceVolume(input);
+  std::cout << "CAD cone: " << mesh->GetNumberOfCells() << " hexes, scaled Jacobian min "
+            << Field(mesh, "MinScaledJacobian") << " mean " << Field(mesh, "MeanScaledJacobian") << ", inverted "
+            << Field(mesh, "NumberOfInvertedCells") << ", grids " << Field(mesh, "GridAttempts") << ", Hausdorff "
+            << Field(mesh, "RelativeHausdorffDistance") << " of the diagonal, volume " << m.Volume << " vs " << volume
+            << "\n";
+  CHECK(m.AllHexes);
+  CHECK_EQUAL(Field(mesh, "NumberOfInvertedCells"), 0.0);
+  CHECK_EQUAL(Field(mesh, "GridAttempts"), 1.0);
+  CHECK(Field(mesh, "MinScaledJacobian") >= 0.1);
+  CHECK(Field(mesh, "RelativeHausdorffDistance") <= 0.1);
+  CHECK(std::abs(m.Volume - volume) <= 0.05 * volume);
+  CHECK_EQUAL(m.FacesUsedMoreThanTwice, 0);
+  CHECK_EQUAL(m.BoundaryEdgesNotShared, 0);
+  CHECK_EQUAL(m.BoundaryEuler, 2);
+}
+
 void TestPillowing(const std::string& data)
 {
   auto box = filtertesting::ReadSurface(data + "/box.vtp");
@@ -399,6 +425,7 @@ int main(int argc, char* argv[])
   TestModel(data, "y_tubes", 0, 0.015);
   TestModel(data, "torus", 1, 0.015);
   TestCADCylinder();
+  TestCADCone();
   TestPillowing(data);
   TestProjectToSurfaceOff(data);
   TestCellSize(data);
