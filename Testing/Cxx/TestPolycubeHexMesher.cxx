@@ -174,13 +174,36 @@ void TestModel(const std::string& data, const std::string& name, int genus, doub
   CHECK(parametric && parametric->GetNumberOfComponents() == 3 && parametric->GetNumberOfTuples() == mesh->GetNumberOfPoints());
 }
 
+// A CAD source's hex mesh: conforming, from the first grid, acceptable as it is (AcceptableScaledJacobian, 0.1),
+// none inverted, within `hausdorff` of the diagonal and 5% of the volume.
+void CheckCADMesh(const char* name, vtkPolyData* input, const Measured& m, double hausdorff)
+{
+  vtkUnstructuredGrid* mesh = m.Mesh;
+  const double volume = SurfaceVolume(input);
+  std::cout << name << ": " << mesh->GetNumberOfCells() << " hexes, scaled Jacobian min "
+            << Field(mesh, "MinScaledJacobian") << " mean " << Field(mesh, "MeanScaledJacobian") << ", inverted "
+            << Field(mesh, "NumberOfInvertedCells") << ", grids " << Field(mesh, "GridAttempts") << ", Hausdorff "
+            << Field(mesh, "RelativeHausdorffDistance") << " of the diagonal, volume " << m.Volume << " vs " << volume
+            << "\n";
+  CHECK(mesh->GetNumberOfCells() > 0);
+  CHECK(m.AllHexes);
+  CHECK_EQUAL(Field(mesh, "NumberOfInvertedCells"), 0.0);
+  CHECK_EQUAL(Field(mesh, "GridAttempts"), 1.0);
+  CHECK(Field(mesh, "MinScaledJacobian") >= 0.1);
+  CHECK(Field(mesh, "RelativeHausdorffDistance") <= hausdorff);
+  CHECK(std::abs(m.Volume - volume) <= 0.05 * volume);
+  CHECK_EQUAL(m.FacesUsedMoreThanTwice, 0);
+  CHECK_EQUAL(m.BoundaryEdgesNotShared, 0);
+  CHECK_EQUAL(m.BoundaryEuler, 2);
+}
+
 void TestCADCylinder()
 {
   // vtkCylinderSource (48 sides, capped, triangulated: 188 triangles, every vertex on a rim) as a CAD export
   // tessellates it. Before the polycube filter refined such surfaces, the mesher took 950 s on it and kept a mesh
   // with 10 inverted hexes (min scaled Jacobian −0.06) from its fifth grid. Now: a conforming mesh of the
-  // cylinder from the first grid, none inverted, within 3% of the diagonal (the rims are rounded at the cells'
-  // scale) and 5% of the volume (measured 2.4% and 1.5%).
+  // cylinder from the first grid (min scaled Jacobian measured 0.20), none inverted, within 3% of the diagonal
+  // (the rims are rounded at the cells' scale) and 5% of the volume (measured 2.4% and 1.5%).
   vtkSmartPointer<vtkPolyData> input = filtertesting::CADCylinder(48);
   vtkNew<filtertesting::ProgressRecorder> progress;
   const Measured m = Measure(HexMesh(input, [&](vtkPolycubeHexMesher* mesher) {
@@ -189,50 +212,16 @@ void TestCADCylinder()
   // The progress bar never moves back, though the smoothing's optimization runs again in its relaxation rounds.
   CHECK(std::is_sorted(progress->Values.begin(), progress->Values.end()));
   CHECK(!progress->Values.empty() && progress->Values.back() == 1.0);
-  vtkUnstructuredGrid* mesh = m.Mesh;
-  const double volume = SurfaceVolume(input);
-  std::cout << "CAD cylinder: " << mesh->GetNumberOfCells() << " hexes, scaled Jacobian min "
-            << Field(mesh, "MinScaledJacobian") << " mean " << Field(mesh, "MeanScaledJacobian") << ", inverted "
-            << Field(mesh, "NumberOfInvertedCells") << ", grids " << Field(mesh, "GridAttempts") << ", Hausdorff "
-            << Field(mesh, "RelativeHausdorffDistance") << " of the diagonal, volume " << m.Volume << " vs " << volume
-            << "\n";
-  CHECK(mesh->GetNumberOfCells() > 0);
-  CHECK(m.AllHexes);
-  CHECK_EQUAL(Field(mesh, "NumberOfInvertedCells"), 0.0);
-  // Its first grid, acceptable as it is (AcceptableScaledJacobian, 0.1); measured 0.20.
-  CHECK_EQUAL(Field(mesh, "GridAttempts"), 1.0);
-  CHECK(Field(mesh, "MinScaledJacobian") >= 0.1);
-  CHECK(Field(mesh, "RelativeHausdorffDistance") <= 0.03);
-  CHECK(std::abs(m.Volume - volume) <= 0.05 * volume);
-  CHECK_EQUAL(m.FacesUsedMoreThanTwice, 0);
-  CHECK_EQUAL(m.BoundaryEdgesNotShared, 0);
-  CHECK_EQUAL(m.BoundaryEuler, 2);
+  CheckCADMesh("CAD cylinder", input, m, 0.03);
 }
 
 void TestCADCone()
 {
-  // vtkConeSource (32 sides), whose polycube needs a face at the apex that no normal asks for (CapTips): a
-  // conforming mesh from the first grid, none inverted. The hexes do not reach into the sharp tip: the apex is
-  // the surface's farthest point from the mesh, 7.9% of the diagonal (measured), against 2.6% for the cylinder's
-  // rims; the tip it cuts off holds a few thousandths of the volume.
+  // vtkConeSource (32 sides), whose polycube needs a face at the apex that no normal asks for (CapTips). The hexes
+  // do not reach into the sharp tip: the apex is the surface's farthest point from the mesh, 7.9% of the diagonal
+  // (measured), against 2.6% for the cylinder's rims; the tip it cuts off holds a few thousandths of the volume.
   vtkSmartPointer<vtkPolyData> input = filtertesting::CADCone(32);
-  const Measured m = Measure(HexMesh(input));
-  vtkUnstructuredGrid* mesh = m.Mesh;
-  const double volume = SurfaceVolume(input);
-  std::cout << "CAD cone: " << mesh->GetNumberOfCells() << " hexes, scaled Jacobian min "
-            << Field(mesh, "MinScaledJacobian") << " mean " << Field(mesh, "MeanScaledJacobian") << ", inverted "
-            << Field(mesh, "NumberOfInvertedCells") << ", grids " << Field(mesh, "GridAttempts") << ", Hausdorff "
-            << Field(mesh, "RelativeHausdorffDistance") << " of the diagonal, volume " << m.Volume << " vs " << volume
-            << "\n";
-  CHECK(m.AllHexes);
-  CHECK_EQUAL(Field(mesh, "NumberOfInvertedCells"), 0.0);
-  CHECK_EQUAL(Field(mesh, "GridAttempts"), 1.0);
-  CHECK(Field(mesh, "MinScaledJacobian") >= 0.1);
-  CHECK(Field(mesh, "RelativeHausdorffDistance") <= 0.1);
-  CHECK(std::abs(m.Volume - volume) <= 0.05 * volume);
-  CHECK_EQUAL(m.FacesUsedMoreThanTwice, 0);
-  CHECK_EQUAL(m.BoundaryEdgesNotShared, 0);
-  CHECK_EQUAL(m.BoundaryEuler, 2);
+  CheckCADMesh("CAD cone", input, Measure(HexMesh(input)), 0.1);
 }
 
 void TestPillowing(const std::string& data)
