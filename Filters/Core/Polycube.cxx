@@ -186,6 +186,7 @@ std::vector<int> LabelWithoutStrays(const Eigen::MatrixXd& normals, const Compre
   std::vector<char> excluded(6, 0);
   CVTResult labeling = LabelByCVT(normals, rings, cvt, progress);
   iterations = labeling.Iterations;
+  // An excluded label holds no triangle, so every run that finds a stray excludes one more: at most five runs.
   for (int run = 0; run < 5; ++run)
   {
     const std::vector<char> stray = StrayLabels(edgeNeighbours, areas, normals, labeling.Labels);

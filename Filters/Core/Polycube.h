@@ -4,19 +4,19 @@
  * repair, and the deformation check, iterated until valid or a bound (the paper's §3, with the repair our own
  * pipeline needs instead of hand edits).
  *
- * Steps: label by the CVT (PolycubeLabeling.h), again without the generators that strayed (StrayLabels), and cap
- * the tips (CapTips, 4 · MinimumChartArea each); repair and check the conditions up to MaxRepairIterations times
- * (until they hold, or a round changes nothing); deform (PolycubeDeformation.h); then, up to MaxRepairIterations
- * times while triangles flip, give each flipped triangle the best-fitting label of its edge neighbours, repair,
- * and deform again, keeping the new labeling only if it is valid and flips fewer triangles. When at most 2% of
- * the triangles (or 50) are still flipped: the patch untangling (PolycubeUntangling.h), stiff lengths for polycube edges
- * the fit shrank below a quarter of their label-space length, and trials relabelling the last (at most 120) folds
- * as a whole with each label around them — the surface re-solved only within 4 vertex rings of the triangles
- * whose label changed, the rest held where it was unfolded, and patches left unchanged keeping their earlier
- * layouts —, each kept only when it folds less. A pass whose first fit flips more than twelve times what the patch
- * stage takes (24% of the triangles, on a mesh of 5000 or more) stops there, invalid: measured, the single-vertex
- * untangling and the relabel rounds together leave at least a twelfth of a fit's flips. The polycube is
- * valid when the conditions hold and no deformed triangle is flipped; otherwise InvalidReasons says what failed.
+ * Steps: label by the CVT (PolycubeLabeling.h), again without the generators that strayed (StrayLabels), and cap the
+ * tips (CapTips, 4 · MinimumChartArea each); repair and check the conditions up to MaxRepairIterations times (until
+ * they hold, or a round changes nothing); deform (PolycubeDeformation.h); then, up to MaxRepairIterations times while
+ * triangles flip, give each flipped triangle the best-fitting label of its edge neighbours, repair, and deform again,
+ * keeping the new labeling only if it is valid and flips fewer triangles. When at most 2% of the triangles (or 50) are
+ * still flipped: the patch untangling (PolycubeUntangling.h), stiff lengths for polycube edges the fit shrank below a
+ * quarter of their label-space length, and trials relabelling the last (at most 120) folds as a whole with each label
+ * around them — the surface re-solved only within 4 vertex rings of the triangles whose label changed, the rest held
+ * where it was unfolded, and patches left unchanged keeping their earlier layouts —, each kept only when it folds less.
+ * A pass whose first fit flips more than twelve times what the patch stage takes (24% of the triangles, on a mesh of
+ * 5000 or more) stops there, invalid: measured, the single-vertex untangling and the relabel rounds together leave at
+ * least a twelfth of a fit's flips. The polycube is valid when the conditions hold and no deformed triangle is flipped;
+ * otherwise InvalidReasons says what failed.
  *
  * Reach: the relabel and untangling stages count in vertex rings, so on a finer mesh of the same shape the same
  * fold spans more rings and more triangles, and stays out of their reach (the bunny Loop-subdivided once: 295
