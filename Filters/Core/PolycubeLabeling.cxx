@@ -107,16 +107,25 @@ int CapTips(const TriangleMesh& mesh, const MeshTopology& topology, const std::v
   const int nt = static_cast<int>(labels.size());
   const double total = std::accumulate(areas.begin(), areas.end(), 0.0);
   const CompressedRows& vertexTriangles = topology.GetVertexTriangles();
+  // Only charts as large as a cap make a tip: on a noisy surface the labels of small speckles meet anywhere.
+  std::vector<int> charts;
+  std::vector<double> chartArea(LabelComponents(topology.GetTriangleEdgeNeighbors(), labels, charts), 0.0);
+  for (int t = 0; t < nt; ++t)
+  {
+    chartArea[charts[t]] += areas[t];
+  }
   std::vector<char> capped(nt, 0), seen(nt, 0);
   int caps = 0;
   for (int v = 0; v < mesh.NumberOfPoints(); ++v)
   {
     bool present[6] = { false, false, false, false, false, false };
+    bool large[6] = { false, false, false, false, false, false };
     bool nearCap = false;
     Eigen::Vector3d fan = Eigen::Vector3d::Zero();
     for (const int* t = vertexTriangles.RowBegin(v); t != vertexTriangles.RowEnd(v); ++t)
     {
       present[labels[*t]] = true;
+      large[labels[*t]] = large[labels[*t]] || chartArea[charts[*t]] >= capFraction * total;
       nearCap = nearCap || capped[*t];
       fan += areas[*t] * normals.row(*t).transpose();
     }
@@ -128,7 +137,7 @@ int CapTips(const TriangleMesh& mesh, const MeshTopology& topology, const std::v
     bool tip = true;
     for (int label = 0; label < 6; ++label)
     {
-      tip = tip && present[label] == (Axis(label) != Axis(cap));
+      tip = tip && (Axis(label) == Axis(cap) ? !present[label] : large[label]);
     }
     if (!tip)
     {

@@ -58,7 +58,8 @@ std::vector<char> StrayLabels(const CompressedRows& edgeNeighbours, const std::v
 
 /**
  * Gives the polycube the faces that no normal asks for, at tips: a vertex where charts of all four labels of
- * two axes meet and none of the third axis d, while its triangles face ±d on average (the apex of a cone or a
+ * two axes meet, each covering at least `capFraction` of the area (on a noisy surface small speckles meet
+ * anywhere), and no triangle of the third axis d, while its triangles face ±d on average (the apex of a cone or a
  * pyramid). The triangles nearest the tip, added a vertex ring at a time, take that ±d label until they cover
  * `capFraction` of the area. A vertex next to a cap already made is not a tip again.
  * @return the number of caps made.

@@ -333,7 +333,35 @@ int main()
     CHECK_EQUAL(check.NumberOfCorners, 8);
   }
   Compare(sphere, speckled, "noisy sphere");
-
+  {
+    // The CVT labels of a sphere whose vertices moved radially by uniform noise of RMS 1.5 edge lengths (0.031):
+    // speckles of all four labels of two axes meet at many vertices, and none of them is a tip.
+    TriangleMesh rough = testmeshes::Icosphere(4);
+    std::mt19937 noise(5);
+    std::uniform_real_distribution<double> radial(-0.081, 0.081);
+    for (Vec3& p : rough.Points)
+    {
+      const double scale = 1.0 + radial(noise);
+      for (double& c : p)
+      {
+        c *= scale;
+      }
+    }
+    const MeshTopology topology(rough);
+    const WeightedGraph triangles = TriangleGraph(rough, topology);
+    const std::vector<Vec3> worldNormals = TriangleNormals(rough);
+    Eigen::MatrixXd normals(rough.NumberOfTriangles(), 3);
+    for (int t = 0; t < rough.NumberOfTriangles(); ++t)
+    {
+      normals.row(t) = Eigen::RowVector3d(worldNormals[t][0], worldNormals[t][1], worldNormals[t][2]);
+    }
+    CVTParameters cvt;
+    cvt.Eta = 0.4;
+    std::vector<int> labels = LabelByCVT(normals, topology.TriangleRings(2), cvt).Labels;
+    const std::vector<int> before = labels;
+    CHECK_EQUAL(CapTips(rough, topology, triangles.ElementWeights, normals, 0.008, labels), 0);
+    CHECK(labels == before);
+  }
   // A subdivided box whose labels are scattered: one triangle in five takes a random label.
   std::vector<int> boxLabels;
   const TriangleMesh box = testmeshes::GridBox(12, 1.0, 2.0, 3.0, boxLabels);
