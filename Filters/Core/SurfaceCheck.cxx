@@ -36,6 +36,51 @@ int Direction(const Triangle& t, int a, int b)
   }
   return 0;
 }
+
+// Turns triangles over so that every edge is traversed once each way, breadth-first from triangle 0; then, if
+// that turned over more than half of them, turns every triangle over again, so that the majority keeps its
+// winding (which way is outward is settled after, by the enclosed volume). Precondition: closed, manifold, one
+// component, `topology` built on `triangles`. Returns the number turned over, or −1, leaving `triangles` as
+// they were, when the surface is not orientable (an edge would have to be traversed twice the same way).
+int OrientConsistently(const MeshTopology& topology, std::vector<Triangle>& triangles)
+{
+  const int nt = static_cast<int>(triangles.size());
+  const CompressedRows& edgeTriangles = topology.GetEdgeTriangles();
+  std::vector<signed char> turn(nt, 0); // +1 keeps its winding, −1 is turned over; 0 not reached yet
+  std::vector<int> queue{ 0 };
+  turn[0] = 1;
+  for (size_t head = 0; head < queue.size(); ++head)
+  {
+    const int t = queue[head];
+    for (int e : topology.GetTriangleEdges()[t])
+    {
+      const int* pair = edgeTriangles.RowBegin(e);
+      const int other = pair[0] == t ? pair[1] : pair[0];
+      const auto& ab = topology.GetEdgeVertices()[e];
+      const bool same = Direction(triangles[t], ab[0], ab[1]) == Direction(triangles[other], ab[0], ab[1]);
+      const signed char wanted = static_cast<signed char>(same ? -turn[t] : turn[t]);
+      if (turn[other] == 0)
+      {
+        turn[other] = wanted;
+        queue.push_back(other);
+      }
+      else if (turn[other] != wanted)
+      {
+        return -1;
+      }
+    }
+  }
+  const int turned = static_cast<int>(std::count(turn.begin(), turn.end(), -1));
+  const signed char flip = turned * 2 > nt ? 1 : -1;
+  for (int t = 0; t < nt; ++t)
+  {
+    if (turn[t] == flip)
+    {
+      std::swap(triangles[t][1], triangles[t][2]);
+    }
+  }
+  return std::min(turned, nt - turned);
+}
 } // namespace
 
 bool SurfaceDefects::IsValid() const
@@ -92,7 +137,14 @@ std::vector<std::string> SurfaceReport::Errors() const
       " connected components; keep one, e.g. with vtkPolyDataConnectivityFilter "
       "(SetExtractionModeToLargestRegion)");
   }
-  if (d.InconsistentEdges > 0)
+  if (d.NonOrientable)
+  {
+    errors.push_back("the surface is not orientable (like a Klein bottle): " +
+      Counted(d.InconsistentEdges, "edge is", "edges are") +
+      " traversed in the same direction by both triangles, and no orientation of the triangles fixes that; "
+      "it cannot bound a volume");
+  }
+  else if (d.InconsistentEdges > 0)
   {
     errors.push_back("inconsistent orientation: " +
       Counted(d.InconsistentEdges, "edge is", "edges are") +
@@ -116,6 +168,11 @@ std::vector<std::string> SurfaceReport::Warnings() const
   if (this->UnusedPoints > 0)
   {
     warnings.push_back("dropped " + Counted(this->UnusedPoints, "point", "points") + " used by no triangle");
+  }
+  if (this->ReorientedTriangles > 0)
+  {
+    warnings.push_back("turned over " + Counted(this->ReorientedTriangles, "triangle", "triangles") +
+      " oriented against their neighbours");
   }
   if (this->FlippedInward)
   {
@@ -325,6 +382,17 @@ bool PrepareSurface(const TriangleMesh& input, int nonTriangleCells, TriangleMes
     d.Components += components.Find(i) == i ? 1 : 0;
   }
 
+  // Consistent orientation is only defined, and only fixable losslessly, on an otherwise valid closed surface.
+  const bool reorientable = d.InconsistentEdges > 0 && !d.Empty && d.NonTriangleCells == 0 &&
+    d.NonFinitePoints == 0 && d.DegenerateTriangles == 0 && d.BoundaryEdges == 0 && d.NonManifoldEdges == 0 &&
+    d.NonManifoldVertices == 0 && d.Components == 1;
+  if (reorientable)
+  {
+    report.ReorientedTriangles = OrientConsistently(topology, output.Triangles);
+    d.NonOrientable = report.ReorientedTriangles < 0;
+    report.ReorientedTriangles = std::max(0, report.ReorientedTriangles);
+    d.InconsistentEdges = d.NonOrientable ? d.InconsistentEdges : 0;
+  }
   // Inward orientation is only defined, and only fixable losslessly, on an otherwise valid closed surface.
   report.SignedVolume = SignedVolume(output);
   if (d.IsValid() && report.SignedVolume < 0.0)
@@ -338,9 +406,10 @@ bool PrepareSurface(const TriangleMesh& input, int nonTriangleCells, TriangleMes
   }
   if (topologyOut && d.IsValid())
   {
-    // Valid, every triangle was kept: the checks' topology is the output's, unless the triangles were flipped
+    // Valid, every triangle was kept: the checks' topology is the output's, unless triangles were turned over
     // (a triangle's edge k is the one opposite its corner k).
-    *topologyOut = std::make_unique<MeshTopology>(report.FlippedInward ? MeshTopology(output) : std::move(topology));
+    const bool turned = report.FlippedInward || report.ReorientedTriangles > 0;
+    *topologyOut = std::make_unique<MeshTopology>(turned ? MeshTopology(output) : std::move(topology));
   }
   return d.IsValid();
 }

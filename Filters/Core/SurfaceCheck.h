@@ -8,8 +8,8 @@
  * consistently and outward oriented, with finite coordinates and no zero-area triangle.
  *
  * PrepareSurface applies only lossless repairs (merging points with identical coordinates, dropping points
- * that no triangle uses, flipping an inward surface outward) and reports every remaining defect with its
- * count. Triangulating polygons is done before, by the VTK layer (vtkTriangleFilter), which also counts the
+ * that no triangle uses, turning triangles over to agree with their neighbours on an orientable surface,
+ * flipping an inward surface outward) and reports every remaining defect with its count. Triangulating polygons is done before, by the VTK layer (vtkTriangleFilter), which also counts the
  * cells that are not surfaces at all.
  */
 #ifndef PolycubeHex_SurfaceCheck_h
@@ -35,7 +35,10 @@ struct SurfaceDefects
   int NonManifoldEdges = 0;    ///< edges used by more than two triangles
   int NonManifoldVertices = 0; ///< vertices whose triangles form more than one fan
   int Components = 0;          ///< connected components (1 for a valid surface)
-  int InconsistentEdges = 0;   ///< manifold edges whose two triangles traverse it in the same direction
+  /// Manifold edges whose two triangles traverse it in the same direction, left after the orientation repair:
+  /// nonzero only when the surface is not orientable or has other defects.
+  int InconsistentEdges = 0;
+  bool NonOrientable = false; ///< closed and manifold, but no orientation of its triangles is consistent
 
   bool IsValid() const;
 };
@@ -47,6 +50,9 @@ struct SurfaceReport
   int MergedPoints = 0;      ///< duplicates merged (lossless)
   int UnusedPoints = 0;      ///< points no triangle uses, dropped (lossless)
   int TriangulatedCells = 0; ///< polygons and strips split into triangles, set by the caller (lossless)
+  /// Triangles turned over to agree with their neighbours (lossless: the smaller of the two classes of a closed,
+  /// manifold, orientable surface whose triangles disagreed, as vtkLinearExtrusionFilter's caps and sides do).
+  int ReorientedTriangles = 0;
   bool FlippedInward = false; ///< the surface enclosed a negative volume and was re-oriented (lossless)
   double SignedVolume = 0.0;   ///< after the fix
   double BoundingBoxDiagonal = 0.0;

@@ -155,6 +155,38 @@ inline TriangleMesh Cone(int n, int m, double radius, double height, double warp
   return mesh;
 }
 
+/// A Klein bottle (closed, manifold, not orientable): the figure-8 immersion, n steps of v around by m of u
+/// across (m odd, so that no two vertices fall on the circle where the immersion meets itself), every quad cut along
+/// one diagonal, the grid glued to itself with u reversed where v wraps round: m edges along that seam are traversed
+/// twice the same way, whatever the triangles' windings.
+inline TriangleMesh KleinBottle(int n, int m)
+{
+  TriangleMesh mesh;
+  const double pi = std::acos(-1.0);
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      const double v = 2 * pi * i / n, u = 2 * pi * j / m;
+      const double r = 3.0 + std::cos(v / 2) * std::sin(u) - std::sin(v / 2) * std::sin(2 * u);
+      mesh.Points.push_back(
+        { r * std::cos(v), r * std::sin(v), std::sin(v / 2) * std::sin(u) + std::cos(v / 2) * std::sin(2 * u) });
+    }
+  }
+  // (u, v + 2π) is the point (−u, v).
+  auto index = [&](int i, int j) { return i < n ? i * m + j % m : (m - j % m) % m; };
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      const int a = index(i, j), b = index(i + 1, j), c = index(i + 1, j + 1), d = index(i, j + 1);
+      mesh.Triangles.push_back({ a, b, c });
+      mesh.Triangles.push_back({ a, c, d });
+    }
+  }
+  return mesh;
+}
+
 /// Torus as an n x m periodic grid, every quad cut along the same diagonal: every vertex has valence 6.
 inline TriangleMesh RegularTorus(int n, int m)
 {

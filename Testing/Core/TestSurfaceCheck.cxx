@@ -149,13 +149,54 @@ void TestComponents()
   CHECK(Mentions(r, "vtkPolyDataConnectivityFilter"));
 }
 
+bool Warns(const SurfaceReport& report, const std::string& text)
+{
+  const std::vector<std::string> warnings = report.Warnings();
+  return std::any_of(warnings.begin(), warnings.end(),
+    [&](const std::string& w) { return w.find(text) != std::string::npos; });
+}
+
+// Triangles turned over against their neighbours on a closed, orientable surface are turned back (lossless): the
+// fewer of the two classes, whichever was turned, then outward by the enclosed volume.
 void TestInconsistentOrientation()
 {
-  TriangleMesh m = testmeshes::Icosahedron();
-  std::swap(m.Triangles[4][1], m.Triangles[4][2]);
-  const SurfaceReport r = Check(m);
-  ExpectOnly(r.Defects, "InconsistentEdges", 3);
-  CHECK(Mentions(r, "inconsistent orientation: 3 edges"));
+  const TriangleMesh outward = testmeshes::Icosahedron();
+  for (int turned : { 1, 15 })
+  {
+    TriangleMesh m = outward;
+    for (int t = 0; t < turned; ++t)
+    {
+      std::swap(m.Triangles[4 + t % 16][1], m.Triangles[4 + t % 16][2]);
+    }
+    TriangleMesh fixed;
+    std::vector<int> source;
+    SurfaceReport r;
+    CHECK(PrepareSurface(m, 0, fixed, source, r));
+    ExpectOnly(r.Defects, "none", 0);
+    CHECK_EQUAL(r.ReorientedTriangles, std::min(turned, 20 - turned));
+    CHECK_EQUAL(r.FlippedInward, turned > 10); // the majority's winding was inward
+    CHECK(fixed.Triangles == outward.Triangles);
+    CHECK(Warns(r, "turned over " + std::to_string(std::min(turned, 20 - turned)) + " triangle"));
+  }
+}
+
+// A Klein bottle has no consistent orientation: the defect is named as such, with the seam's m edges.
+void TestNonOrientable()
+{
+  const TriangleMesh klein = testmeshes::KleinBottle(12, 7);
+  const SurfaceReport r = Check(klein);
+  ExpectOnly(r.Defects, "InconsistentEdges", 7);
+  CHECK(r.Defects.NonOrientable);
+  CHECK_EQUAL(r.ReorientedTriangles, 0);
+  CHECK(Mentions(r, "not orientable"));
+  CHECK(!Mentions(r, "vtkPolyDataNormals"));
+  // With another defect as well, orientation is not attempted: the plain count and its remedy.
+  TriangleMesh open = klein;
+  open.Triangles.pop_back();
+  const SurfaceReport o = Check(open);
+  CHECK(!o.Defects.NonOrientable);
+  CHECK(o.Defects.InconsistentEdges > 0);
+  CHECK(Mentions(o, "inconsistent orientation"));
 }
 
 void TestDegenerate()
@@ -280,6 +321,7 @@ int main()
   TestNonManifoldVertex();
   TestComponents();
   TestInconsistentOrientation();
+  TestNonOrientable();
   TestDegenerate();
   TestNonFinite();
   TestInwardIsFlipped();

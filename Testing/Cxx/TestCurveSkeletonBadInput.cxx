@@ -7,6 +7,7 @@
 #include <vtkCellArray.h>
 #include <vtkCubeSource.h>
 #include <vtkExecutive.h>
+#include <vtkLinearExtrusionFilter.h>
 #include <vtkPoints.h>
 #include <vtkReverseSense.h>
 #include <vtkSphereSource.h>
@@ -148,9 +149,31 @@ int main()
                   { 5, 0, 6 } }),
     "1 non-manifold vertex");
 
-  // One triangle turned over.
-  ExpectError(EditTriangles(Sphere(), [](auto& t) { std::swap(t[30][1], t[30][2]); }),
-    "inconsistent orientation: 3 edges");
+  // One triangle turned over: turned back (lossless), as are vtkLinearExtrusionFilter's caps, which face
+  // against its sides.
+  ExpectRepaired(EditTriangles(Sphere(), [](auto& t) { std::swap(t[30][1], t[30][2]); }),
+    "turned over 1 triangle oriented against their neighbours");
+  {
+    vtkNew<vtkPoints> points;
+    const double profile[6][2] = { { 0, 0 }, { 3, 0 }, { 3, 1 }, { 1, 1 }, { 1, 2.5 }, { 0, 2.5 } };
+    for (const auto& p : profile)
+    {
+      points->InsertNextPoint(p[0], p[1], 0.0);
+    }
+    vtkNew<vtkCellArray> polygon;
+    const vtkIdType ids[6] = { 0, 1, 2, 3, 4, 5 };
+    polygon->InsertNextCell(6, ids);
+    vtkNew<vtkPolyData> lShape;
+    lShape->SetPoints(points);
+    lShape->SetPolys(polygon);
+    vtkNew<vtkLinearExtrusionFilter> extrusion;
+    extrusion->SetInputData(lShape);
+    extrusion->SetExtrusionTypeToVectorExtrusion();
+    extrusion->SetVector(0.0, 0.0, 1.2);
+    extrusion->CappingOn();
+    extrusion->Update();
+    ExpectRepaired(extrusion->GetOutput(), "oriented against their neighbours");
+  }
 
   // A zero-area triangle closing a slit (see TestSurfaceCheck): tetrahedron with edge (0, 1) split at m = 4.
   ExpectError(FromArrays({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 0.5, 0, 0 } },
