@@ -7,6 +7,7 @@
 
 #include <vtkAlgorithm.h>
 #include <vtkCleanPolyData.h>
+#include <vtkCellArray.h>
 #include <vtkCommand.h>
 #include <vtkConeSource.h>
 #include <vtkCylinderSource.h>
@@ -14,6 +15,7 @@
 #include <vtkDataSet.h>
 #include <vtkExecutive.h>
 #include <vtkIdList.h>
+#include <vtkLinearExtrusionFilter.h>
 #include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
@@ -67,6 +69,33 @@ inline vtkSmartPointer<vtkPolyData> CADCone(int sides)
   source->SetHeight(2.0);
   source->SetRadius(0.8);
   return CADSurface(source);
+}
+
+/// An L profile (3 × 2.5, arms 1 thick) extruded 1.2 along z by vtkLinearExtrusionFilter, capped, as one
+/// polygon and six quads: its caps face against its sides.
+inline vtkSmartPointer<vtkPolyData> ExtrudedLBracket()
+{
+  vtkNew<vtkPoints> points;
+  const double profile[6][2] = { { 0, 0 }, { 3, 0 }, { 3, 1 }, { 1, 1 }, { 1, 2.5 }, { 0, 2.5 } };
+  for (const auto& p : profile)
+  {
+    points->InsertNextPoint(p[0], p[1], 0.0);
+  }
+  vtkNew<vtkCellArray> polygon;
+  const vtkIdType ids[6] = { 0, 1, 2, 3, 4, 5 };
+  polygon->InsertNextCell(6, ids);
+  vtkNew<vtkPolyData> lShape;
+  lShape->SetPoints(points);
+  lShape->SetPolys(polygon);
+  vtkNew<vtkLinearExtrusionFilter> extrusion;
+  extrusion->SetInputData(lShape);
+  extrusion->SetExtrusionTypeToVectorExtrusion();
+  extrusion->SetVector(0.0, 0.0, 1.2);
+  extrusion->CappingOn();
+  extrusion->Update();
+  vtkSmartPointer<vtkPolyData> bracket = vtkSmartPointer<vtkPolyData>::New();
+  bracket->ShallowCopy(extrusion->GetOutput());
+  return bracket;
 }
 
 // `surface` with every vertex moved along its normal by uniform noise of RMS `rms` mean edge lengths (raw

@@ -7,7 +7,6 @@
 #include <vtkCellArray.h>
 #include <vtkCubeSource.h>
 #include <vtkExecutive.h>
-#include <vtkLinearExtrusionFilter.h>
 #include <vtkPoints.h>
 #include <vtkReverseSense.h>
 #include <vtkSphereSource.h>
@@ -153,27 +152,7 @@ int main()
   // against its sides.
   ExpectRepaired(EditTriangles(Sphere(), [](auto& t) { std::swap(t[30][1], t[30][2]); }),
     "turned over 1 triangle oriented against their neighbours");
-  {
-    vtkNew<vtkPoints> points;
-    const double profile[6][2] = { { 0, 0 }, { 3, 0 }, { 3, 1 }, { 1, 1 }, { 1, 2.5 }, { 0, 2.5 } };
-    for (const auto& p : profile)
-    {
-      points->InsertNextPoint(p[0], p[1], 0.0);
-    }
-    vtkNew<vtkCellArray> polygon;
-    const vtkIdType ids[6] = { 0, 1, 2, 3, 4, 5 };
-    polygon->InsertNextCell(6, ids);
-    vtkNew<vtkPolyData> lShape;
-    lShape->SetPoints(points);
-    lShape->SetPolys(polygon);
-    vtkNew<vtkLinearExtrusionFilter> extrusion;
-    extrusion->SetInputData(lShape);
-    extrusion->SetExtrusionTypeToVectorExtrusion();
-    extrusion->SetVector(0.0, 0.0, 1.2);
-    extrusion->CappingOn();
-    extrusion->Update();
-    ExpectRepaired(extrusion->GetOutput(), "oriented against their neighbours");
-  }
+  ExpectRepaired(filtertesting::ExtrudedLBracket(), "oriented against their neighbours");
 
   // A zero-area triangle closing a slit (see TestSurfaceCheck): tetrahedron with edge (0, 1) split at m = 4.
   ExpectError(FromArrays({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 0.5, 0, 0 } },

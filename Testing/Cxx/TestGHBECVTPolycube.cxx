@@ -12,9 +12,7 @@
 #include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
-#include <vtkCellArray.h>
 #include <vtkIntArray.h>
-#include <vtkLinearExtrusionFilter.h>
 #include <vtkLoopSubdivisionFilter.h>
 #include <vtkMath.h>
 #include <vtkPointData.h>
@@ -298,25 +296,8 @@ void TestExtrudedLBracket()
 {
   // An L profile extruded by vtkLinearExtrusionFilter: its caps face against its sides, which the input check turns
   // back without loss (a warning); the polycube is the L prism's, 8 charts and 12 corners.
-  vtkNew<vtkPoints> points;
-  const double profile[6][2] = { { 0, 0 }, { 3, 0 }, { 3, 1 }, { 1, 1 }, { 1, 2.5 }, { 0, 2.5 } };
-  for (const auto& p : profile)
-  {
-    points->InsertNextPoint(p[0], p[1], 0.0);
-  }
-  vtkNew<vtkCellArray> polygon;
-  const vtkIdType ids[6] = { 0, 1, 2, 3, 4, 5 };
-  polygon->InsertNextCell(6, ids);
-  vtkNew<vtkPolyData> lShape;
-  lShape->SetPoints(points);
-  lShape->SetPolys(polygon);
-  vtkNew<vtkLinearExtrusionFilter> extrusion;
-  extrusion->SetInputData(lShape);
-  extrusion->SetExtrusionTypeToVectorExtrusion();
-  extrusion->SetVector(0.0, 0.0, 1.2);
-  extrusion->CappingOn();
   vtkNew<vtkGHBECVTPolycube> filter;
-  filter->SetInputConnection(extrusion->GetOutputPort());
+  filter->SetInputData(filtertesting::ExtrudedLBracket());
   vtkNew<filtertesting::MessageCatcher> messages;
   messages->Watch(filter);
   filter->Update();
