@@ -181,6 +181,18 @@ void CheckAgainstPlain(const TriangleMesh& mesh, const MeshTopology& topology, c
   CHECK_EQUAL(check.NumberOfCorners, static_cast<int>(std::count(corner.begin(), corner.end(), 1)));
 }
 
+// The triangles' unit normals, one row each, as the polycube's labeling reads them.
+Eigen::MatrixXd NormalRows(const TriangleMesh& mesh)
+{
+  const std::vector<Vec3> normals = TriangleNormals(mesh);
+  Eigen::MatrixXd rows(mesh.NumberOfTriangles(), 3);
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    rows.row(t) = Eigen::RowVector3d(normals[t][0], normals[t][1], normals[t][2]);
+  }
+  return rows;
+}
+
 // A cone pointing +x (radius 0.8, height 2): its side's normals lie atan(0.8 / 2) = 21.8° from the radial direction,
 // 68.2° from +x, so no normal is near +x. A +x chart on the side (what the CVT's +x generator does when it strays,
 // as on vtkConeSource's tessellation: TestGHBECVTPolycube) is found by StrayLabels; without that generator the CVT
@@ -191,13 +203,8 @@ void TestCone()
   const TriangleMesh cone = testmeshes::Cone(64, 12, 0.8, 2.0);
   const MeshTopology topology(cone);
   const WeightedGraph triangles = TriangleGraph(cone, topology);
-  const std::vector<Vec3> worldNormals = TriangleNormals(cone);
   const int nt = cone.NumberOfTriangles();
-  Eigen::MatrixXd normals(nt, 3);
-  for (int t = 0; t < nt; ++t)
-  {
-    normals.row(t) = Eigen::RowVector3d(worldNormals[t][0], worldNormals[t][1], worldNormals[t][2]);
-  }
+  const Eigen::MatrixXd normals = NormalRows(cone);
   const CompressedRows& edgeNeighbours = topology.GetTriangleEdgeNeighbors();
   const double pi = std::acos(-1.0);
   auto azimuth = [&](int t) { return std::atan2(normals(t, 2), normals(t, 1)) * 180.0 / pi; };
@@ -273,12 +280,7 @@ void TestSphereUntouched()
   const TriangleMesh sphere = testmeshes::Icosphere(3);
   const MeshTopology topology(sphere);
   const WeightedGraph triangles = TriangleGraph(sphere, topology);
-  const std::vector<Vec3> worldNormals = TriangleNormals(sphere);
-  Eigen::MatrixXd normals(sphere.NumberOfTriangles(), 3);
-  for (int t = 0; t < sphere.NumberOfTriangles(); ++t)
-  {
-    normals.row(t) = Eigen::RowVector3d(worldNormals[t][0], worldNormals[t][1], worldNormals[t][2]);
-  }
+  const Eigen::MatrixXd normals = NormalRows(sphere);
   CVTParameters cvt;
   cvt.Eta = 0.4;
   std::vector<int> labels = LabelByCVT(normals, topology.TriangleRings(2), cvt).Labels;
@@ -349,12 +351,7 @@ int main()
     }
     const MeshTopology topology(rough);
     const WeightedGraph triangles = TriangleGraph(rough, topology);
-    const std::vector<Vec3> worldNormals = TriangleNormals(rough);
-    Eigen::MatrixXd normals(rough.NumberOfTriangles(), 3);
-    for (int t = 0; t < rough.NumberOfTriangles(); ++t)
-    {
-      normals.row(t) = Eigen::RowVector3d(worldNormals[t][0], worldNormals[t][1], worldNormals[t][2]);
-    }
+    const Eigen::MatrixXd normals = NormalRows(rough);
     CVTParameters cvt;
     cvt.Eta = 0.4;
     std::vector<int> labels = LabelByCVT(normals, topology.TriangleRings(2), cvt).Labels;
