@@ -6,12 +6,13 @@ read. Run from the source tree after building build/vtk:
     PYTHONPATH=build/vtk/lib/python3/dist-packages /usr/bin/python3 Testing/Benchmark/cad.py \\
         [--max-ring-area 0.1] [SHAPE...]
 
-SHAPE is cylinderN (vtkCylinderSource with N sides, radius 0.5, height 3), coneN (vtkConeSource, N sides),
-sphereN (vtkSphereSource, N by N), cube (vtkCubeSource, 12 triangles), or one of the prisms lbracket, tbar and
-ushape (an L, T or U profile extruded, each face one polygon before triangulation); by default all of them, with
-12, 24, 48, 96 and 200 sides for the cylinder, 8 for the sphere and 32 for the cone. "2-ring" is the largest fraction of the area that a
-triangle and its two rings cover, above MaximumRingArea vtkGHBECVTPolycube refines the surface; "refined" is
-the triangles the polycube was built on. --max-ring-area 1 turns the refinement off (the pipeline before session 22).
+SHAPE is cylinderN (vtkCylinderSource with N sides, radius 0.5, height 3), coneN (vtkConeSource, N sides), sphereN
+(vtkSphereSource, N by N), cube (vtkCubeSource, 12 triangles), or one of the prisms lbracket, tbar and ushape (an L,
+T or U profile extruded, each face one polygon before triangulation); by default all of them, with 12, 24, 48, 96 and
+200 sides for the cylinder, 8 for the sphere and 4, 8, 16, 32 and 64 for the cone. "2-ring" is the largest fraction
+of the area that a triangle and its two rings cover, above MaximumRingArea vtkGHBECVTPolycube refines the surface;
+"refined" is the triangles the polycube was built on. --max-ring-area 1 turns the refinement off (the pipeline before
+session 22).
 """
 
 import argparse
@@ -27,7 +28,7 @@ from vtkmodules.vtkFiltersSources import vtkConeSource, vtkCubeSource, vtkCylind
 from polycubehex import pipeline
 
 DEFAULT_SHAPES = ["cylinder12", "cylinder24", "cylinder48", "cylinder96", "cylinder200", "cube", "lbracket", "tbar",
-                  "ushape", "sphere8", "cone32"]
+                  "ushape", "sphere8", "cone4", "cone8", "cone16", "cone32", "cone64"]
 PROFILES = {  # counter-clockwise outlines in the xy plane, and the extrusion's height
     "lbracket": ([(0, 0), (3, 0), (3, 1), (1, 1), (1, 2.5), (0, 2.5)], 1.2),
     "tbar": ([(0, 0), (1, 0), (1, 2), (2, 2), (2, 3), (-1, 3), (-1, 2), (0, 2)], 0.8),
