@@ -7,12 +7,13 @@ read. Run from the source tree after building build/vtk:
         [--max-ring-area 0.1] [SHAPE...]
 
 SHAPE is cylinderN (vtkCylinderSource with N sides, radius 0.5, height 3), coneN (vtkConeSource, N sides), sphereN
-(vtkSphereSource, N by N), cube (vtkCubeSource, 12 triangles), or one of the prisms lbracket, tbar and ushape (an L,
-T or U profile extruded, each face one polygon before triangulation); by default all of them, with 12, 24, 48, 96 and
-200 sides for the cylinder, 8 for the sphere and 4, 8, 16, 32 and 64 for the cone. "2-ring" is the largest fraction
-of the area that a triangle and its two rings cover, above MaximumRingArea vtkGHBECVTPolycube refines the surface;
-"refined" is the triangles the polycube was built on. --max-ring-area 1 turns the refinement off (the pipeline before
-session 22).
+(vtkSphereSource, N by N), cube (vtkCubeSource, 12 triangles), defaultcone, defaultcylinder, defaultsphere (those
+sources with VTK's default settings), or one of the prisms lbracket, tbar and ushape (an L, T or U profile extruded,
+each face one polygon before triangulation); by default all of them but the three default sources, with 12, 24, 48,
+96 and 200 sides for the cylinder, 8 for the sphere and 4, 8, 16, 32 and 64 for the cone. "2-ring" is the largest
+fraction of the area that a triangle and its two rings cover, above MaximumRingArea vtkGHBECVTPolycube refines the
+surface; "refined" is the triangles the polycube was built on. --max-ring-area 1 turns the refinement off (the
+pipeline before session 22).
 """
 
 import argparse
@@ -55,7 +56,10 @@ def prism(profile, height):
 
 
 def source(shape):
-    if shape.startswith("cylinder"):
+    defaults = {"defaultcone": vtkConeSource, "defaultcylinder": vtkCylinderSource, "defaultsphere": vtkSphereSource}
+    if shape in defaults:
+        s = defaults[shape]()  # as VTK (and ParaView's Sources menu) makes it
+    elif shape.startswith("cylinder"):
         s = vtkCylinderSource()
         s.SetResolution(int(shape[len("cylinder"):]))
         s.SetRadius(0.5)
