@@ -37,12 +37,12 @@ int Direction(const Triangle& t, int a, int b)
   return 0;
 }
 
-// Turns triangles over so that every edge is traversed once each way, breadth-first from triangle 0; then, if
-// that turned over more than half of them, turns every triangle over again, so that the majority keeps its
-// winding (which way is outward is settled after, by the enclosed volume). Precondition: closed, manifold, one
-// component, `topology` built on `triangles`. Returns the number turned over, or −1, leaving `triangles` as
-// they were, when the surface is not orientable (an edge would have to be traversed twice the same way).
-int OrientConsistently(const MeshTopology& topology, std::vector<Triangle>& triangles)
+// Turns triangles over so that every edge is traversed once each way, breadth-first from triangle 0, turning
+// the smaller of the two classes, so that the majority keeps its winding (which way is outward is settled after,
+// by the enclosed volume); `turned` says how many. Precondition: closed, manifold, one component, `topology`
+// built on `triangles`. Returns false, leaving `triangles` as they were, when the surface is not orientable (an
+// edge would have to be traversed twice the same way).
+bool OrientConsistently(const MeshTopology& topology, std::vector<Triangle>& triangles, int& turned)
 {
   const int nt = static_cast<int>(triangles.size());
   const CompressedRows& edgeTriangles = topology.GetEdgeTriangles();
@@ -66,11 +66,11 @@ int OrientConsistently(const MeshTopology& topology, std::vector<Triangle>& tria
       }
       else if (turn[other] != wanted)
       {
-        return -1;
+        return false;
       }
     }
   }
-  const int turned = static_cast<int>(std::count(turn.begin(), turn.end(), -1));
+  turned = static_cast<int>(std::count(turn.begin(), turn.end(), -1));
   const signed char flip = turned * 2 > nt ? 1 : -1;
   for (int t = 0; t < nt; ++t)
   {
@@ -79,7 +79,8 @@ int OrientConsistently(const MeshTopology& topology, std::vector<Triangle>& tria
       std::swap(triangles[t][1], triangles[t][2]);
     }
   }
-  return std::min(turned, nt - turned);
+  turned = std::min(turned, nt - turned);
+  return true;
 }
 } // namespace
 
@@ -383,14 +384,11 @@ bool PrepareSurface(const TriangleMesh& input, int nonTriangleCells, TriangleMes
   }
 
   // Consistent orientation is only defined, and only fixable losslessly, on an otherwise valid closed surface.
-  const bool reorientable = d.InconsistentEdges > 0 && !d.Empty && d.NonTriangleCells == 0 &&
-    d.NonFinitePoints == 0 && d.DegenerateTriangles == 0 && d.BoundaryEdges == 0 && d.NonManifoldEdges == 0 &&
-    d.NonManifoldVertices == 0 && d.Components == 1;
-  if (reorientable)
+  SurfaceDefects otherwise = d;
+  otherwise.InconsistentEdges = 0;
+  if (d.InconsistentEdges > 0 && otherwise.IsValid())
   {
-    report.ReorientedTriangles = OrientConsistently(topology, output.Triangles);
-    d.NonOrientable = report.ReorientedTriangles < 0;
-    report.ReorientedTriangles = std::max(0, report.ReorientedTriangles);
+    d.NonOrientable = !OrientConsistently(topology, output.Triangles, report.ReorientedTriangles);
     d.InconsistentEdges = d.NonOrientable ? d.InconsistentEdges : 0;
   }
   // Inward orientation is only defined, and only fixable losslessly, on an otherwise valid closed surface.

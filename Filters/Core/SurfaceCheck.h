@@ -9,8 +9,8 @@
  *
  * PrepareSurface applies only lossless repairs (merging points with identical coordinates, dropping points
  * that no triangle uses, turning triangles over to agree with their neighbours on an orientable surface,
- * flipping an inward surface outward) and reports every remaining defect with its count. Triangulating polygons is done before, by the VTK layer (vtkTriangleFilter), which also counts the
- * cells that are not surfaces at all.
+ * flipping an inward surface outward) and reports every remaining defect with its count. Triangulating polygons
+ * is done before, by the VTK layer (vtkTriangleFilter), which also counts the cells that are not surfaces at all.
  */
 #ifndef PolycubeHex_SurfaceCheck_h
 #define PolycubeHex_SurfaceCheck_h
