@@ -274,21 +274,36 @@ void TestCone()
   CHECK_EQUAL(CapTips(cone, topology, triangles.ElementWeights, normals, capFraction, labels), 0);
 }
 
-// No stray and no tip where every axis has its normals: the icosphere.
+// No stray and no tip where every axis has its normals: the icosphere, and the CVT labels of one whose vertices
+// moved radially by uniform noise of RMS 1.5 edge lengths (0.031), where speckles of all four labels of two axes
+// meet at many vertices (without CapTips' condition on the charts' size 4 of them were tips).
 void TestSphereUntouched()
 {
-  const TriangleMesh sphere = testmeshes::Icosphere(3);
-  const MeshTopology topology(sphere);
-  const WeightedGraph triangles = TriangleGraph(sphere, topology);
-  const Eigen::MatrixXd normals = NormalRows(sphere);
-  CVTParameters cvt;
-  cvt.Eta = 0.4;
-  std::vector<int> labels = LabelByCVT(normals, topology.TriangleRings(2), cvt).Labels;
-  CHECK(StrayLabels(topology.GetTriangleEdgeNeighbors(), triangles.ElementWeights, normals, labels) ==
-    std::vector<char>(6, 0));
-  const std::vector<int> before = labels;
-  CHECK_EQUAL(CapTips(sphere, topology, triangles.ElementWeights, normals, 0.008, labels), 0);
-  CHECK(labels == before);
+  TriangleMesh rough = testmeshes::Icosphere(4);
+  std::mt19937 noise(5);
+  std::uniform_real_distribution<double> radial(-0.081, 0.081);
+  for (Vec3& p : rough.Points)
+  {
+    const double scale = 1.0 + radial(noise);
+    for (double& c : p)
+    {
+      c *= scale;
+    }
+  }
+  for (const TriangleMesh& sphere : { testmeshes::Icosphere(3), rough })
+  {
+    const MeshTopology topology(sphere);
+    const WeightedGraph triangles = TriangleGraph(sphere, topology);
+    const Eigen::MatrixXd normals = NormalRows(sphere);
+    CVTParameters cvt;
+    cvt.Eta = 0.4;
+    std::vector<int> labels = LabelByCVT(normals, topology.TriangleRings(2), cvt).Labels;
+    CHECK(StrayLabels(topology.GetTriangleEdgeNeighbors(), triangles.ElementWeights, normals, labels) ==
+      std::vector<char>(6, 0));
+    const std::vector<int> before = labels;
+    CHECK_EQUAL(CapTips(sphere, topology, triangles.ElementWeights, normals, 0.008, labels), 0);
+    CHECK(labels == before);
+  }
 }
 
 void Compare(const TriangleMesh& mesh, const std::vector<int>& labels, const char* what)
@@ -335,30 +350,6 @@ int main()
     CHECK_EQUAL(check.NumberOfCorners, 8);
   }
   Compare(sphere, speckled, "noisy sphere");
-  {
-    // The CVT labels of a sphere whose vertices moved radially by uniform noise of RMS 1.5 edge lengths (0.031):
-    // speckles of all four labels of two axes meet at many vertices, and none of them is a tip.
-    TriangleMesh rough = testmeshes::Icosphere(4);
-    std::mt19937 noise(5);
-    std::uniform_real_distribution<double> radial(-0.081, 0.081);
-    for (Vec3& p : rough.Points)
-    {
-      const double scale = 1.0 + radial(noise);
-      for (double& c : p)
-      {
-        c *= scale;
-      }
-    }
-    const MeshTopology topology(rough);
-    const WeightedGraph triangles = TriangleGraph(rough, topology);
-    const Eigen::MatrixXd normals = NormalRows(rough);
-    CVTParameters cvt;
-    cvt.Eta = 0.4;
-    std::vector<int> labels = LabelByCVT(normals, topology.TriangleRings(2), cvt).Labels;
-    const std::vector<int> before = labels;
-    CHECK_EQUAL(CapTips(rough, topology, triangles.ElementWeights, normals, 0.008, labels), 0);
-    CHECK(labels == before);
-  }
   // A subdivided box whose labels are scattered: one triangle in five takes a random label.
   std::vector<int> boxLabels;
   const TriangleMesh box = testmeshes::GridBox(12, 1.0, 2.0, 3.0, boxLabels);
