@@ -27,7 +27,10 @@ namespace
 // Above this fraction of folded triangles the labeling is wrong at large, and the patch untangling would
 // only spend time.
 constexpr double MaxPatchFlippedFraction = 0.02;
-constexpr int MinPatchableFlips = 50;
+// On a small mesh 2% is a handful of triangles, while its patches cost little: the refined cones of VTK's
+// vtkConeSource (1074 and 1934 triangles) fold 29–43 and 97 after the relabel rounds, and the patch stage
+// unfolds them.
+constexpr int MinPatchableFlips = 100;
 constexpr int LengthRounds = 3;
 constexpr int MaxRelabelFlipped = 120;
 constexpr int MaxRelabelTrials = 16;

@@ -8,7 +8,7 @@
  * tips (CapTips, 4 · MinimumChartArea each); repair and check the conditions up to MaxRepairIterations times (until
  * they hold, or a round changes nothing); deform (PolycubeDeformation.h); then, up to MaxRepairIterations times while
  * triangles flip, give each flipped triangle the best-fitting label of its edge neighbours, repair, and deform again,
- * keeping the new labeling only if it is valid and flips fewer triangles. When at most 2% of the triangles (or 50) are
+ * keeping the new labeling only if it is valid and flips fewer triangles. When at most 2% of the triangles (or 100) are
  * still flipped: the patch untangling (PolycubeUntangling.h), stiff lengths for polycube edges the fit shrank below a
  * quarter of their label-space length, and trials relabelling the last (at most 120) folds as a whole with each label
  * around them — the surface re-solved only within 4 vertex rings of the triangles whose label changed, the rest held
@@ -24,7 +24,7 @@
  * rounds move the fold front up to r rings per round, the patches reach 5r rings, the trials re-solve within 4r
  * rings and take up to 120 r² folds. A pass that ends invalid with a valid labeling says in Folds whether its
  * stages took on all the folds left (Within) or more were left than they take on (Beyond: more than the patch
- * stage's 2% (at least 50: on small meshes, such as refined CAD tessellations, 2% is a handful of triangles),
+ * stage's 2% (at least 100: on small meshes, such as refined CAD tessellations, 2% is a handful of triangles),
  * or than the trials' 120 r²).
  *
  * With pre-segments, each segment is labelled by its own CVT (boundary term inside the segment only) and the
