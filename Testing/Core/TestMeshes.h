@@ -155,11 +155,10 @@ inline TriangleMesh Cone(int n, int m, double radius, double height, double warp
   return mesh;
 }
 
-/// A Klein bottle (closed, manifold, not orientable): the figure-8 immersion, n steps of v around by m of u
-/// across (m odd, so that no two vertices fall on the circle where the immersion meets itself), every quad cut along
-/// one diagonal, the grid glued to itself with u reversed where v wraps round: m edges along that seam are traversed
-/// twice the same way, whatever the triangles' windings.
-inline TriangleMesh KleinBottle(int n, int m)
+/// An n x m grid of `point(u, v)` at u = 2πi/n, v = 2πj/m, periodic in both directions, every quad cut along the
+/// same diagonal. With `twisted`, the rows wrap round with v reversed (row n is row 0 read as −v).
+template <class Point>
+TriangleMesh PeriodicGrid(int n, int m, bool twisted, const Point& point)
 {
   TriangleMesh mesh;
   const double pi = std::acos(-1.0);
@@ -167,14 +166,12 @@ inline TriangleMesh KleinBottle(int n, int m)
   {
     for (int j = 0; j < m; ++j)
     {
-      const double v = 2 * pi * i / n, u = 2 * pi * j / m;
-      const double r = 3.0 + std::cos(v / 2) * std::sin(u) - std::sin(v / 2) * std::sin(2 * u);
-      mesh.Points.push_back(
-        { r * std::cos(v), r * std::sin(v), std::sin(v / 2) * std::sin(u) + std::cos(v / 2) * std::sin(2 * u) });
+      mesh.Points.push_back(point(2 * pi * i / n, 2 * pi * j / m));
     }
   }
-  // (u, v + 2π) is the point (−u, v).
-  auto index = [&](int i, int j) { return i < n ? i * m + j % m : (m - j % m) % m; };
+  auto index = [&](int i, int j) {
+    return i < n ? i * m + j % m : (twisted ? (m - j % m) % m : j % m);
+  };
   for (int i = 0; i < n; ++i)
   {
     for (int j = 0; j < m; ++j)
@@ -187,31 +184,26 @@ inline TriangleMesh KleinBottle(int n, int m)
   return mesh;
 }
 
+/// A Klein bottle (closed, manifold, not orientable): the figure-8 immersion, n steps of v around by m of u
+/// across (m odd, so that no two vertices fall on the circle where the immersion meets itself), the grid glued to
+/// itself with u reversed where v wraps round ((u, v + 2π) is the point (−u, v)): m edges along that seam are
+/// traversed twice the same way, whatever the triangles' windings.
+inline TriangleMesh KleinBottle(int n, int m)
+{
+  return PeriodicGrid(n, m, true, [](double v, double u) {
+    const double r = 3.0 + std::cos(v / 2) * std::sin(u) - std::sin(v / 2) * std::sin(2 * u);
+    return polycubehex::Vec3{ r * std::cos(v), r * std::sin(v),
+      std::sin(v / 2) * std::sin(u) + std::cos(v / 2) * std::sin(2 * u) };
+  });
+}
+
 /// Torus as an n x m periodic grid, every quad cut along the same diagonal: every vertex has valence 6.
 inline TriangleMesh RegularTorus(int n, int m)
 {
-  TriangleMesh mesh;
-  const double pi = std::acos(-1.0);
-  for (int i = 0; i < n; ++i)
-  {
-    for (int j = 0; j < m; ++j)
-    {
-      const double u = 2 * pi * i / n, v = 2 * pi * j / m;
-      mesh.Points.push_back(
-        { (2 + 0.5 * std::cos(v)) * std::cos(u), (2 + 0.5 * std::cos(v)) * std::sin(u), 0.5 * std::sin(v) });
-    }
-  }
-  for (int i = 0; i < n; ++i)
-  {
-    for (int j = 0; j < m; ++j)
-    {
-      const int a = i * m + j, b = ((i + 1) % n) * m + j;
-      const int c = ((i + 1) % n) * m + (j + 1) % m, d = i * m + (j + 1) % m;
-      mesh.Triangles.push_back({ a, b, c });
-      mesh.Triangles.push_back({ a, c, d });
-    }
-  }
-  return mesh;
+  return PeriodicGrid(n, m, false, [](double u, double v) {
+    return polycubehex::Vec3{ (2 + 0.5 * std::cos(v)) * std::cos(u), (2 + 0.5 * std::cos(v)) * std::sin(u),
+      0.5 * std::sin(v) };
+  });
 }
 
 /// The surface of the box [0, a] x [0, b] x [0, c], every face an n x n grid of quads cut along one diagonal,
