@@ -19,7 +19,15 @@ namespace
 constexpr int PatchRounds = 2;
 constexpr int PatchRings = 5;
 constexpr int EpsilonStages = 50;
-constexpr int StallStages = 20;
+// A patch's outline is fixed, and many outlines admit no unfolded layout: their stages only wait for ε to shrink.
+// ε shrinks at least as if every stage had halved the energy (NextEpsilon's minimumGain; the paper's 0.1 took
+// about 7% off ε a stage), and the stages stop 8 after the last one that lowered the number of inverted
+// triangles. Measured on the 151 patch problems of one filter run (both passes) each of the bunny, the bust, the
+// rocker arm and fertility, laid out alone on one core, a layout counted only where it inverts fewer triangles than
+// the patch started with: with the paper's 0.1 and 20 stalled stages, 1699 inverted triangles → 946 in 1.26 s;
+// with 0.5 and 8, → 901 in 0.40 s (fertility 657 against 643, the other three models fewer).
+constexpr double PatchMinimumGain = 0.5;
+constexpr int StallStages = 8;
 // L-BFGS steps per ε stage. Measured on the six real models: 30 gives the same validity as 100 in a third of
 // the time (more steps per stage unfold no more patches: the stages do the work); 10 left fertility invalid.
 constexpr int PatchIterations = 30;
@@ -820,7 +828,7 @@ std::vector<double> LayOutPatch(const TriangleMesh& mesh, const std::vector<int>
       fewestInverted = inverted;
       lastGain = stage;
     }
-    problem.Epsilon = NextEpsilon(problem.Epsilon, minimum, energy, before);
+    problem.Epsilon = NextEpsilon(problem.Epsilon, minimum, energy, before, PatchMinimumGain);
     energy = problem.Energy(z, nullptr, &minimum);
   }
   return std::vector<double>(z.data(), z.data() + z.size());

@@ -52,7 +52,7 @@ struct PatchLayoutCache
  * every vertex moving along the axes that no chart fixes — is laid out again by the foldover-free map of
  * Garanzha et al. 2021 (the map from the input triangles, flattened, minimizing a regularized distortion while
  * its ε shrinks, by L-BFGS), each triangle in its own chart's plane, the patch's outline fixed; kept when its
- * flipped triangles decrease. The ε stages stop after 20 without fewer inverted triangles (an outline may admit
+ * flipped triangles decrease. The ε stages stop after 8 without fewer inverted triangles (an outline may admit
  * no unfolded layout). Patches share no vertex, so their layouts are independent: they run in parallel
  * (Parallel.h), with the same result as one after the other. Two rounds, the second on what the first left.
  * @param cache layouts of earlier calls: a patch with the same triangles, labels and coordinates as one laid out
