@@ -159,7 +159,8 @@ void MinimizeLBFGS(const Problem& problem, Eigen::VectorXd& z, int iterations, b
 /// Garanzha et al. 2021's update of ε after a stage that took the energy from `previousEnergy` to `energy` and
 /// left `minimum` as the smallest Jacobian determinant: ε shrinks faster the less the stage gained, and at least
 /// as if the stage had gained `minimumGain` (the paper's 0.1).
-inline double NextEpsilon(double epsilon, double minimum, double energy, double previousEnergy, double minimumGain = 0.1)
+inline double NextEpsilon(
+  double epsilon, double minimum, double energy, double previousEnergy, double minimumGain = 0.1)
 {
   const double sigma = std::max(1.0 - energy / previousEnergy, minimumGain);
   const double mu = (1.0 - sigma) * 0.5 * (minimum + std::sqrt(epsilon * epsilon + minimum * minimum));

@@ -473,11 +473,13 @@ double detail::ChebyshevCentre(const std::vector<StarConstraint>& constraints, i
 
 double SignedPolycubeArea(const TriangleMesh& mesh, const std::vector<int>& labels, const std::vector<Vec3>& x, int t)
 {
+  // The label's component of (b − a) × (c − a), as Eigen's cross product computes it; its dot product with the
+  // label's direction, ±1 on that axis and 0 on the others, adds only zeros to it (the coordinates are finite).
   const Triangle& tri = mesh.Triangles[t];
-  const Eigen::Vector3d a(x[tri[0]][0], x[tri[0]][1], x[tri[0]][2]);
-  const Eigen::Vector3d b(x[tri[1]][0], x[tri[1]][1], x[tri[1]][2]);
-  const Eigen::Vector3d c(x[tri[2]][0], x[tri[2]][1], x[tri[2]][2]);
-  return (b - a).cross(c - a).dot(LabelDirection(labels[t]));
+  const int d = labels[t] / 2, d1 = (d + 1) % 3, d2 = (d + 2) % 3;
+  const Vec3 &a = x[tri[0]], &b = x[tri[1]], &c = x[tri[2]];
+  const double component = (b[d1] - a[d1]) * (c[d2] - a[d2]) - (b[d2] - a[d2]) * (c[d1] - a[d1]);
+  return labels[t] % 2 == 0 ? component : -component;
 }
 
 namespace
