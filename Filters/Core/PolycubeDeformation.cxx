@@ -451,14 +451,14 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
         for (int v : interior[c])
         {
           const int degree = neighbours.RowSize(v);
-          double sumU = 0.0, sumW = 0.0;
+          double meanU = 0.0, meanW = 0.0;
           for (const int* n = neighbours.RowBegin(v); n != neighbours.RowEnd(v); ++n)
           {
-            sumU += relaxed[*n][u];
-            sumW += relaxed[*n][w];
+            meanU += relaxed[*n][u] / degree;
+            meanW += relaxed[*n][w] / degree;
           }
-          relaxed[v][u] = sumU / degree;
-          relaxed[v][w] = sumW / degree;
+          relaxed[v][u] = meanU;
+          relaxed[v][w] = meanW;
         }
       }
       if (flips(relaxed) < before)
