@@ -3,10 +3,10 @@
 // inverted hexes, Hausdorff distance and seconds. Zero inverted hexes on every model with a valid polycube,
 // and a minimum and mean scaled Jacobian at least the authors' hand-assisted meshes' (fertility 0.202 / 0.798,
 // rockerarm 0.101 / 0.817, hepta 0.242 / 0.897). A model without a valid polycube is reported, not meshed.
-// Then fertility in three rotated poses: two where only a cube-aligned pose of its own gives a valid polycube
-// (its axes rotated against the input's) and the lattice folds a short polycube edge (117°) or the default cells
-// leave a nearly flat hex (30° about z), and one where the skeleton's frames give the polycube and the lattice
-// folds it (14.55°): meshed all the same, with the authors' figures. Skipped when the folder is absent.
+// Then fertility in three rotated poses where only a cube-aligned pose of its own gives a valid polycube (its axes
+// rotated against the input's): where the lattice folded a short polycube edge (117°), where the default cells
+// left a nearly flat hex (30° about z), and where the skeleton's frames gave the polycube and the lattice folded it
+// (14.55°, until session 24): meshed all the same, with the authors' figures. Skipped when the folder is absent.
 #include "FilterTesting.h"
 #include "vtkGHBECVTPolycube.h"
 #include "vtkPolycubeHexMesher.h"
@@ -72,17 +72,17 @@ int main(int argc, char* argv[])
   }
   std::cout << meshed << " of 6 models meshed\n";
   const std::string fertility = shared + "/fertility_hexgen.obj";
-  // At 117° the lattice folds a short polycube edge, which the quantization's patch untangling unfolds; at 30°
-  // about z the default cells leave a hex of scaled Jacobian 0.05, below AcceptableScaledJacobian; at 14.55° the
-  // skeleton's frames give a valid polycube of 44 corners that folded on the lattice at every cell size until the
-  // quantization untangled patches.
+  // At 117° the lattice folded a short polycube edge, which the quantization's patch untangling unfolds; at 30°
+  // about z the default cells left a hex of scaled Jacobian 0.05, below AcceptableScaledJacobian; at 14.55° the
+  // skeleton's frames gave a valid polycube of 44 corners that folded on the lattice at every cell size until the
+  // quantization untangled patches. Since session 24's patch layouts (PolycubeUntangling.cxx) the skeleton's frames
+  // give fertility no valid polycube there, nor in any of 90 random poses (Testing/Benchmark/random_poses.py
+  // --polycube --seeds 0 90): its cube-aligned pose does.
   struct Pose
   {
     double Degrees, Axis[3];
-    bool SkeletonFrames; ///< the skeleton's frames give the polycube, not a cube-aligned pose
   };
-  const Pose poses[] = { { 117.0, { 0.3, -0.8, 0.5 }, false }, { 30.0, { 0.0, 0.0, 1.0 }, false },
-    { 14.55, { -0.65, -0.17, 1.66 }, true } };
+  const Pose poses[] = { { 117.0, { 0.3, -0.8, 0.5 } }, { 30.0, { 0.0, 0.0, 1.0 } }, { 14.55, { -0.65, -0.17, 1.66 } } };
   vtkSmartPointer<vtkPolyData> surface;
   if (std::ifstream(fertility))
   {
@@ -108,14 +108,7 @@ int main(int argc, char* argv[])
     vtkDataArray* frame = labeled->GetArray("PolycubeFrame");
     vtkUnstructuredGrid* mesh = mesher->GetOutput(0);
     CHECK_EQUAL(labeled->GetArray("PolycubeValid")->GetTuple1(0), 1.0);
-    if (pose.SkeletonFrames)
-    {
-      CHECK_EQUAL(labeled->GetArray("UsedCurveSkeleton")->GetTuple1(0), 1.0);
-    }
-    else
-    {
-      CHECK(frame->GetTuple1(0) != 1.0); // a pose of its own
-    }
+    CHECK(frame->GetTuple1(0) != 1.0); // a pose of its own
     CHECK(mesh->GetNumberOfCells() > 0);
     if (mesh->GetNumberOfCells() > 0)
     {
