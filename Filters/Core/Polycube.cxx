@@ -139,13 +139,11 @@ struct SurfaceConnectivity
     : Built(given ? nullptr : std::make_unique<MeshTopology>(mesh))
     , Topology(given ? *given : *Built)
     , Rings(Topology.TriangleRings(ringSize))
-    , EliminationRanks(polycubehex::EliminationRanks(Topology))
   {
   }
   std::unique_ptr<MeshTopology> Built;
   const MeshTopology& Topology;
   CompressedRows Rings;
-  std::vector<int> EliminationRanks; ///< for every polycube fit (PolycubeDeformation.h)
 };
 
 PolycubeResult ConstructPolycubeOn(const TriangleMesh& mesh, const SurfaceConnectivity& connectivity,
@@ -170,7 +168,6 @@ struct PassInput
   const WeightedGraph& Triangles;
   const Eigen::MatrixXd& Normals; ///< per triangle, in label space
   const std::vector<Eigen::Matrix3d>& LabelSpace;
-  const std::vector<int>& EliminationRanks;
   const PolycubeParameters& Parameters;
   const ProgressCallback& Progress;
   int Reach() const { return std::max(1, this->Parameters.SearchReach); }
@@ -312,8 +309,7 @@ void RelabelFlippedTriangles(const PassInput& in, PassState& state)
     std::vector<int> labels = RelabelRoundLabels(in, state);
     RepairLabeling(in.Topology, in.Triangles, in.Parameters.MinimumChartArea, 50, labels);
     LabelingCheck check = CheckLabeling(in.Mesh, in.Topology, in.Triangles, labels);
-    PolycubeSurface candidate = DeformToPolycube(in.Mesh, in.Topology, labels, in.LabelSpace, {}, nullptr,
-      std::numeric_limits<int>::max(), &in.EliminationRanks);
+    PolycubeSurface candidate = DeformToPolycube(in.Mesh, in.Topology, labels, in.LabelSpace);
     if (!check.Valid() || candidate.FlippedTriangles >= state.Surface.FlippedTriangles)
     {
       break;
@@ -369,8 +365,7 @@ void StretchShortEdges(const PassInput& in, PatchLayoutCache& layouts, PassState
       break;
     }
     PolycubeSurface candidate =
-      DeformToPolycube(in.Mesh, in.Topology, state.Labels, in.LabelSpace, targets, nullptr, HopelessFlips(in, state),
-        &in.EliminationRanks);
+      DeformToPolycube(in.Mesh, in.Topology, state.Labels, in.LabelSpace, targets, nullptr, HopelessFlips(in, state));
     UntangleFewFolds(in, state.Labels, layouts, candidate);
     if (candidate.FlippedTriangles >= state.Surface.FlippedTriangles)
     {
@@ -445,11 +440,10 @@ void RelabelFoldRegions(const PassInput& in, PatchLayoutCache& layouts, PassStat
         in.Mesh, in.Topology, state.Labels, labels, state.Surface.Coordinates, RelabelRings * in.Reach());
       const int hopeless = HopelessFlips(in, state);
       PolycubeSurface candidate =
-        DeformToPolycube(in.Mesh, in.Topology, labels, in.LabelSpace, {}, &anchor, hopeless, &in.EliminationRanks);
+        DeformToPolycube(in.Mesh, in.Topology, labels, in.LabelSpace, {}, &anchor, hopeless);
       if (!candidate.Solved)
       {
-        candidate =
-          DeformToPolycube(in.Mesh, in.Topology, labels, in.LabelSpace, {}, nullptr, hopeless, &in.EliminationRanks);
+        candidate = DeformToPolycube(in.Mesh, in.Topology, labels, in.LabelSpace, {}, nullptr, hopeless);
       }
       UntangleFewFolds(in, labels, layouts, candidate);
       if (candidate.FlippedTriangles < state.Surface.FlippedTriangles)
@@ -480,8 +474,7 @@ PolycubeResult ConstructPolycubeOn(const TriangleMesh& mesh, const SurfaceConnec
     const Eigen::Vector3d n(worldNormals[t][0], worldNormals[t][1], worldNormals[t][2]);
     normals.row(t) = (labelSpace.empty() ? n : Eigen::Vector3d(labelSpace[t] * n)).transpose();
   }
-  const PassInput in{ mesh, topology, triangles, normals, labelSpace, connectivity.EliminationRanks, parameters,
-    progress };
+  const PassInput in{ mesh, topology, triangles, normals, labelSpace, parameters, progress };
   CVTParameters cvt;
   cvt.Eta = parameters.Lambda;
   cvt.Tolerance = parameters.Tolerance;
@@ -517,8 +510,7 @@ PolycubeResult ConstructPolycubeOn(const TriangleMesh& mesh, const SurfaceConnec
   start = std::chrono::steady_clock::now();
   const int patchable = PatchableFlips(nt);
   const int hopelessFit = HopelessFirstFitFactor * std::max(patchable, MeasuredFlips);
-  state.Surface =
-    DeformToPolycube(mesh, topology, state.Labels, labelSpace, {}, nullptr, hopelessFit, &in.EliminationRanks);
+  state.Surface = DeformToPolycube(mesh, topology, state.Labels, labelSpace, {}, nullptr, hopelessFit);
   const bool hopeless = state.Surface.FlippedTriangles > hopelessFit;
   if (hopeless)
   {

@@ -6,7 +6,6 @@
 #include "SegmentConnectivity.h"
 #include "UnionFind.h"
 
-#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -123,47 +122,11 @@ std::vector<PolycubeEdgeCurve> PolycubeEdgeCurves(const TriangleMesh& mesh, cons
   return curves;
 }
 
-std::vector<int> EliminationRanks(const MeshTopology& topology)
-{
-  const int np = topology.NumberOfPoints();
-  const CompressedRows& neighbours = topology.GetVertexNeighbors();
-  std::vector<Eigen::Triplet<double>> pattern;
-  pattern.reserve(np + neighbours.Indices.size());
-  for (int v = 0; v < np; ++v)
-  {
-    pattern.emplace_back(v, v, 1.0);
-    for (const int* w = neighbours.RowBegin(v); w != neighbours.RowEnd(v); ++w)
-    {
-      pattern.emplace_back(*w, v, 1.0);
-    }
-  }
-  Eigen::SparseMatrix<double> graph(np, np);
-  graph.setFromTriplets(pattern.begin(), pattern.end());
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> order;
-  Eigen::AMDOrdering<int>()(graph, order); // order.indices()[k]: the vertex eliminated k-th
-  std::vector<int> ranks(np);
-  for (int k = 0; k < np; ++k)
-  {
-    ranks[order.indices()[k]] = k;
-  }
-  return ranks;
-}
-
 PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& topology,
   const std::vector<int>& labels, const std::vector<Eigen::Matrix3d>& labelSpace,
-  const std::vector<EdgeLengthTarget>& targets, const DeformationAnchor* anchor, int hopelessFlips,
-  const std::vector<int>* eliminationRanks)
+  const std::vector<EdgeLengthTarget>& targets, const DeformationAnchor* anchor, int hopelessFlips)
 {
   const int np = mesh.NumberOfPoints();
-  std::vector<int> eliminationOrder(np); // the vertex eliminated k-th
-  {
-    const std::vector<int> computed = eliminationRanks ? std::vector<int>() : EliminationRanks(topology);
-    const std::vector<int>& ranks = eliminationRanks ? *eliminationRanks : computed;
-    for (int v = 0; v < np; ++v)
-    {
-      eliminationOrder[ranks[v]] = v;
-    }
-  }
   const int nt = mesh.NumberOfTriangles();
   PolycubeSurface result;
   result.Coordinates.assign(np, { 0.0, 0.0, 0.0 });
@@ -231,12 +194,10 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
   std::vector<AxisSystem> axes(3, AxisSystem(np));
   auto assemble = [&](int d) {
     UnionFind& planes = axes[d].Planes;
-    // The upper triangle of the normal equations only, which is all that SimplicialLDLT reads (and, the unknowns
-    // being in elimination order, factorizes without a copy): three entries per edge equation, three equations per
-    // triangle.
+    // The lower triangle of the normal equations only, which is all that SimplicialLDLT reads: three entries per
+    // edge equation, three equations per triangle.
     std::vector<Eigen::Triplet<double>> triplets;
     triplets.reserve(9 * static_cast<size_t>(nt) + 3 * targets.size() + 1);
-    std::vector<char> onPlane(np, 0);
     for (int t = 0; t < nt; ++t)
     {
       if (labels[t] / 2 == d)
@@ -244,7 +205,6 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
         const Triangle& tri = mesh.Triangles[t];
         planes.Join(tri[0], tri[1]);
         planes.Join(tri[0], tri[2]);
-        onPlane[tri[0]] = onPlane[tri[1]] = onPlane[tri[2]] = 1;
       }
     }
     constexpr int Unset = -1, Held = -2, Merged = -3;
@@ -276,26 +236,17 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
       // along d only), rather than the whole surface.
       std::replace(ofRoot.begin(), ofRoot.end(), static_cast<int>(Merged), static_cast<int>(Unset));
     }
-    // The unknowns numbered in elimination order (the factorization keeps it): the free vertices by their rank,
-    // then the planes by their first vertex's. A plane is joined to every vertex around its chart; eliminated last,
-    // it fills in only its own dense row.
     int count = 0;
-    for (const bool planeUnknowns : { false, true })
-    {
-      for (int v : eliminationOrder)
-      {
-        const int root = planes.Find(v);
-        if (ofRoot[root] == Unset && static_cast<bool>(onPlane[v]) == planeUnknowns)
-        {
-          ofRoot[root] = count++;
-        }
-      }
-    }
     std::vector<int>& unknown = axes[d].Unknown;
     unknown.resize(np);
     for (int v = 0; v < np; ++v)
     {
-      unknown[v] = ofRoot[planes.Find(v)];
+      const int root = planes.Find(v);
+      if (ofRoot[root] == Unset)
+      {
+        ofRoot[root] = count++;
+      }
+      unknown[v] = ofRoot[root];
     }
     auto value = [&](int v) { return heldValue[planes.Find(v)]; };
     Eigen::VectorXd& rhs = axes[d].Rhs;
@@ -319,7 +270,7 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
       }
       if (a >= 0 && b >= 0)
       {
-        triplets.emplace_back(std::min(a, b), std::max(a, b), -w);
+        triplets.emplace_back(std::max(a, b), std::min(a, b), -w);
       }
       else if (a >= 0)
       {
@@ -358,7 +309,7 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
     Eigen::VectorXd x;
     if (axis.System.rows() > 0)
     {
-      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> solver(axis.System);
+      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(axis.System);
       if (solver.info() != Eigen::Success)
       {
         axis.Solved = false;

@@ -72,22 +72,11 @@ struct DeformationAnchor
  * @param hopelessFlips when the fit (after the chart relaxation) flips more triangles than this, the single-vertex
  *   untangling is skipped and the surface returned as fitted: for a caller that will reject such a surface
  *   whatever the untangling does to it.
- * @param eliminationRanks EliminationRanks(topology), for a caller that fits the same surface many times; null:
- *   computed here.
  */
 PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& topology,
   const std::vector<int>& labels, const std::vector<Eigen::Matrix3d>& labelSpace,
   const std::vector<EdgeLengthTarget>& targets = {}, const DeformationAnchor* anchor = nullptr,
-  int hopelessFlips = std::numeric_limits<int>::max(), const std::vector<int>* eliminationRanks = nullptr);
-
-/**
- * Per vertex, its place in an approximate minimum degree ordering (Eigen's AMD) of the surface's vertex graph. The
- * fit's systems are that graph with each chart's vertices merged into its plane; they change with every labeling,
- * and ordering each one anew took as long as factorizing it. Their free vertices in this order, the planes last,
- * factorize with about a fifth less work than in their own orderings (measured on fertility's world pass: 12 fits,
- * 140 → 112 ms in the solves).
- */
-std::vector<int> EliminationRanks(const MeshTopology& topology);
+  int hopelessFlips = std::numeric_limits<int>::max());
 
 } // namespace polycubehex
 
