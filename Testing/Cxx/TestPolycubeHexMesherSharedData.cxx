@@ -76,8 +76,9 @@ int main(int argc, char* argv[])
   // about z the default cells left a hex of scaled Jacobian 0.05, below AcceptableScaledJacobian; at 14.55° the
   // skeleton's frames gave a valid polycube of 44 corners that folded on the lattice at every cell size until the
   // quantization untangled patches. Since session 24's patch layouts (PolycubeUntangling.cxx) the skeleton's frames
-  // give fertility no valid polycube there, nor in any of 90 random poses (Testing/Benchmark/random_poses.py
-  // --polycube --seeds 0 90): its cube-aligned pose does.
+  // give fertility no valid polycube there (its cube-aligned pose does), and in only one of 90 random poses
+  // (Testing/Benchmark/random_poses.py --polycube --seeds 0 90: seed 44, 29 charts and 62 corners, whose first grid's
+  // worst hex is 0.188, below the authors' minimum).
   struct Pose
   {
     double Degrees, Axis[3];
