@@ -2,7 +2,6 @@
 
 #include "LBFGS.h"
 #include "Parallel.h"
-#include "PolycubeLabeling.h"
 
 #include <Eigen/Dense>
 

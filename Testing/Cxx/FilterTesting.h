@@ -38,8 +38,7 @@
 namespace filtertesting
 {
 
-// vtkCylinderSource (radius 0.5, height 3, capped) with `sides` sides, triangulated and cleaned as a CAD export's
-// STL would be read: every vertex on a rim, the caps fans of slivers, each side a quad of two slivers.
+/// `source` triangulated and cleaned as a CAD export's STL would be read: its triangles span whole faces.
 inline vtkSmartPointer<vtkPolyData> CADSurface(vtkAlgorithm* source)
 {
   vtkNew<vtkTriangleFilter> triangles;
@@ -52,23 +51,28 @@ inline vtkSmartPointer<vtkPolyData> CADSurface(vtkAlgorithm* source)
   return surface;
 }
 
+/// A vtkCylinderSource or vtkConeSource with `sides` sides, as CADSurface reads it.
+template <typename Source>
+vtkSmartPointer<vtkPolyData> CADSolidOfRevolution(int sides, double height, double radius)
+{
+  vtkNew<Source> source;
+  source->SetResolution(sides);
+  source->SetHeight(height);
+  source->SetRadius(radius);
+  return CADSurface(source);
+}
+
+/// vtkCylinderSource's cylinder (radius 0.5, height 3, capped): every vertex on a rim, the caps fans of slivers,
+/// each side a quad of two slivers.
 inline vtkSmartPointer<vtkPolyData> CADCylinder(int sides)
 {
-  vtkNew<vtkCylinderSource> source;
-  source->SetResolution(sides);
-  source->SetHeight(3.0);
-  source->SetRadius(0.5);
-  return CADSurface(source);
+  return CADSolidOfRevolution<vtkCylinderSource>(sides, 3.0, 0.5);
 }
 
 /// vtkConeSource's cone: apex at x = 1, the base at x = −1 (radius 0.8), as Testing/Benchmark/cad.py makes it.
 inline vtkSmartPointer<vtkPolyData> CADCone(int sides)
 {
-  vtkNew<vtkConeSource> source;
-  source->SetResolution(sides);
-  source->SetHeight(2.0);
-  source->SetRadius(0.8);
-  return CADSurface(source);
+  return CADSolidOfRevolution<vtkConeSource>(sides, 2.0, 0.8);
 }
 
 /// An L profile (3 × 2.5, arms 1 thick) extruded 1.2 along z by vtkLinearExtrusionFilter, capped, as one
