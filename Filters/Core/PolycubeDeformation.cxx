@@ -6,6 +6,7 @@
 #include "SegmentConnectivity.h"
 #include "UnionFind.h"
 
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -22,6 +23,113 @@ constexpr int RelaxationSweeps = 30;
 constexpr int UntanglingSweeps = 50;
 // Weight of an edge-length target against one edge equation of the same length (both are relative).
 constexpr double StiffFactor = 1000.0;
+
+// The lower triangle of a symmetric sparse matrix from its entries' contributions, each entry the sum of its
+// contributions in the order they were added: the bits of Eigen's setFromTriplets on the same contributions,
+// with the diagonal summed in place and only the off-diagonal ones sorted into columns.
+class LowerTriangleAssembler
+{
+public:
+  /// `below`: how many off-diagonal contributions to make room for.
+  LowerTriangleAssembler(int size, size_t below)
+    : Diagonal(size, 0.0)
+    , HasDiagonal(size, 0)
+  {
+    this->Below.reserve(below);
+  }
+
+  void AddDiagonal(int i, double value)
+  {
+    // Every contribution here is positive, so 0 + value is value, as the first triplet's value would be.
+    this->Diagonal[i] += value;
+    this->HasDiagonal[i] = 1;
+  }
+
+  /// Precondition: row > column.
+  void AddBelow(int row, int column, double value) { this->Below.push_back({ row, column, value }); }
+
+  void Build(Eigen::SparseMatrix<double>& matrix) const
+  {
+    const int n = static_cast<int>(this->Diagonal.size());
+    // The contributions by column, each column's in the order they were added.
+    std::vector<int> start(n + 1, 0);
+    for (const Contribution& c : this->Below)
+    {
+      ++start[c.Column + 1];
+    }
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    std::vector<std::pair<int, double>> byColumn(this->Below.size());
+    for (const Contribution& c : this->Below)
+    {
+      byColumn[fill[c.Column]++] = { c.Row, c.Value };
+    }
+    // Per column, the diagonal, then its rows' sums in increasing row order.
+    std::vector<int> outer(n + 1, 0);
+    std::vector<int> inner;
+    std::vector<double> values;
+    inner.reserve(this->Below.size() / 2 + n);
+    values.reserve(this->Below.size() / 2 + n);
+    std::vector<int> slotOfRow(n, -1), columnOfRow(n, -1);
+    std::vector<std::pair<int, double>> column;
+    for (int j = 0; j < n; ++j)
+    {
+      column.clear();
+      for (int k = start[j]; k < start[j + 1]; ++k)
+      {
+        const int row = byColumn[k].first;
+        if (columnOfRow[row] != j)
+        {
+          columnOfRow[row] = j;
+          slotOfRow[row] = static_cast<int>(column.size());
+          column.push_back(byColumn[k]);
+        }
+        else
+        {
+          column[slotOfRow[row]].second += byColumn[k].second;
+        }
+      }
+      std::sort(column.begin(), column.end(),
+        [](const std::pair<int, double>& a, const std::pair<int, double>& b) { return a.first < b.first; });
+      if (this->HasDiagonal[j])
+      {
+        inner.push_back(j);
+        values.push_back(this->Diagonal[j]);
+      }
+      for (const std::pair<int, double>& entry : column)
+      {
+        inner.push_back(entry.first);
+        values.push_back(entry.second);
+      }
+      outer[j + 1] = static_cast<int>(inner.size());
+    }
+    matrix = Eigen::Map<const Eigen::SparseMatrix<double>>(
+      n, n, static_cast<Eigen::Index>(inner.size()), outer.data(), inner.data(), values.data());
+  }
+
+private:
+  struct Contribution
+  {
+    int Row, Column;
+    double Value;
+  };
+  std::vector<double> Diagonal;
+  std::vector<char> HasDiagonal;
+  std::vector<Contribution> Below;
+};
+
+// Eigen's AMDOrdering less its symmetrization: SimplicialLDLT hands its ordering the whole symmetric matrix,
+// whose pattern is already that of A + Aᵀ, which AMDOrdering would build again. The same permutation.
+struct SymmetricAMDOrdering
+{
+  using PermutationType = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
+  template <typename Symmetric>
+  void operator()(const Symmetric& symmetric, PermutationType& permutation) const
+  {
+    Eigen::SparseMatrix<double, Eigen::ColMajor, int> workspace = symmetric; // the AMD routine works in place
+    Eigen::internal::minimum_degree_ordering(workspace, permutation);
+  }
+};
 }
 
 std::vector<PolycubeEdgeCurve> PolycubeEdgeCurves(const TriangleMesh& mesh, const MeshTopology& topology,
@@ -194,10 +302,6 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
   std::vector<AxisSystem> axes(3, AxisSystem(np));
   auto assemble = [&](int d) {
     UnionFind& planes = axes[d].Planes;
-    // The lower triangle of the normal equations only, which is all that SimplicialLDLT reads: three entries per
-    // edge equation, three equations per triangle.
-    std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(9 * static_cast<size_t>(nt) + 3 * targets.size() + 1);
     for (int t = 0; t < nt; ++t)
     {
       if (labels[t] / 2 == d)
@@ -251,6 +355,9 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
     auto value = [&](int v) { return heldValue[planes.Find(v)]; };
     Eigen::VectorXd& rhs = axes[d].Rhs;
     rhs = Eigen::VectorXd::Zero(count);
+    // The lower triangle of the normal equations only, which is all that SimplicialLDLT reads: three entries per
+    // edge equation (two on the diagonal), three equations per triangle.
+    LowerTriangleAssembler system(count, 3 * static_cast<size_t>(nt) + targets.size());
     // One equation x_b − x_a = target, weighted.
     auto equation = [&](int i, int j, double w, double target) {
       const int a = unknown[i], b = unknown[j];
@@ -260,17 +367,17 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
       }
       if (a >= 0)
       {
-        triplets.emplace_back(a, a, w);
+        system.AddDiagonal(a, w);
         rhs[a] -= w * target;
       }
       if (b >= 0)
       {
-        triplets.emplace_back(b, b, w);
+        system.AddDiagonal(b, w);
         rhs[b] += w * target;
       }
       if (a >= 0 && b >= 0)
       {
-        triplets.emplace_back(std::max(a, b), std::min(a, b), -w);
+        system.AddBelow(std::max(a, b), std::min(a, b), -w);
       }
       else if (a >= 0)
       {
@@ -291,7 +398,7 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
     }
     if (!anchored)
     {
-      triplets.emplace_back(unknown[0], unknown[0], pin);
+      system.AddDiagonal(unknown[0], pin);
       rhs[unknown[0]] += pin * pinned[d];
     }
     for (const EdgeLengthTarget& target : targets)
@@ -301,15 +408,14 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
         equation(target.Start, target.End, StiffFactor / (target.Length * target.Length), target.Length);
       }
     }
-    axes[d].System.resize(count, count);
-    axes[d].System.setFromTriplets(triplets.begin(), triplets.end());
+    system.Build(axes[d].System);
   };
   auto solve = [&](int d) {
     AxisSystem& axis = axes[d];
     Eigen::VectorXd x;
     if (axis.System.rows() > 0)
     {
-      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(axis.System);
+      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, SymmetricAMDOrdering> solver(axis.System);
       if (solver.info() != Eigen::Success)
       {
         axis.Solved = false;
@@ -401,15 +507,16 @@ PolycubeSurface DeformToPolycube(const TriangleMesh& mesh, const MeshTopology& t
       {
         for (int v : interior[c])
         {
-          const int degree = neighbours.RowSize(v);
-          double meanU = 0.0, meanW = 0.0;
+          // (u, w) as one pair: each lane sums its quotients in the neighbours' order, as two scalar sums
+          // would, with half the divisions.
+          const Eigen::Array2d degree = Eigen::Array2d::Constant(neighbours.RowSize(v));
+          Eigen::Array2d mean = Eigen::Array2d::Zero();
           for (const int* n = neighbours.RowBegin(v); n != neighbours.RowEnd(v); ++n)
           {
-            meanU += relaxed[*n][u] / degree;
-            meanW += relaxed[*n][w] / degree;
+            mean += Eigen::Array2d(relaxed[*n][u], relaxed[*n][w]) / degree;
           }
-          relaxed[v][u] = meanU;
-          relaxed[v][w] = meanW;
+          relaxed[v][u] = mean[0];
+          relaxed[v][w] = mean[1];
         }
       }
       if (flips(relaxed) < before)
