@@ -36,6 +36,9 @@ constexpr size_t MinimumParallelSweep = 256;
 
 // The triples i < j < k of n constraints in the enumeration's order, for every n up to MaxTabulatedConstraints.
 constexpr int MaxTabulatedConstraints = 32;
+// Up to this many constraints (a vertex of valence 12 and its box), the feasibility of every vertex of the
+// arrangement is computed at once, without the scan's unpredictable branches.
+constexpr int MaxCheckedAtOnce = 16;
 struct TripleTable
 {
   std::vector<int> I, J, K;
@@ -96,6 +99,29 @@ void TripleVertices(const double* __restrict c0s, const double* __restrict c1s, 
   }
 }
 
+// Per vertex q of the arrangement (TripleVertices), 1 where it violates one of the n constraints (rows of the
+// arrays) by more than `tolerance`, else 0: StarConstraint::Value's sum in its order, for all vertices at once.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+void ViolatingVertices(const double* __restrict c0s, const double* __restrict c1s, const double* __restrict heights,
+  const double* __restrict bounds, int n, const double* __restrict xs, const double* __restrict ys,
+  const double* __restrict rs, int count, double tolerance, double* __restrict violating)
+{
+  for (int q = 0; q < count; ++q)
+  {
+    violating[q] = 0.0;
+  }
+  for (int c = 0; c < n; ++c)
+  {
+    const double h = heights[c], a0 = c0s[c], a1 = c1s[c], b = bounds[c];
+    for (int q = 0; q < count; ++q)
+    {
+      const double value = ((h * rs[q] + a0 * xs[q]) + a1 * ys[q]) - b;
+      violating[q] = value < -tolerance ? 1.0 : violating[q];
+    }
+  }
+}
 
 // The per-triangle part of PatchProblem::Energy over triangles [begin, end) of the arrays (structure of arrays,
 // so that the compiler vectorizes it): each triangle's energy term and determinant, and with `gradient` its
@@ -364,11 +390,13 @@ double detail::ChebyshevCentre(const std::vector<StarConstraint>& constraints, i
   const int n = static_cast<int>(constraints.size());
   if (vectorized && m == 2 && n <= MaxTabulatedConstraints)
   {
-    // The same vertices in the same order, all solved at once (TripleVertices), then scanned as below. About 60%
-    // of them still reach the feasibility test, so the constraint that failed last is tried first.
+    // The same vertices in the same order, all solved at once (TripleVertices). Up to MaxCheckedAtOnce
+    // constraints they are all checked at once too (ViolatingVertices); beyond, that would cost more than the scan
+    // below, where about 60% of them still reach the feasibility test, so the constraint that failed last is tried
+    // first.
     const TripleTable& triples = Triples(n);
     const int count = static_cast<int>(triples.I.size());
-    scratch.resize(4 * static_cast<size_t>(count + n));
+    scratch.resize(4 * static_cast<size_t>(count + n) + (n <= MaxCheckedAtOnce ? count : 0));
     double* c0s = scratch.data();
     double* c1s = c0s + n;
     double* heights = c1s + n;
@@ -377,6 +405,7 @@ double detail::ChebyshevCentre(const std::vector<StarConstraint>& constraints, i
     double* xs = determinants + count;
     double* ys = xs + count;
     double* rs = ys + count;
+    double* violating = rs + count;
     for (int i = 0; i < n; ++i)
     {
       c0s[i] = constraints[i].Coefficients[0];
@@ -387,6 +416,22 @@ double detail::ChebyshevCentre(const std::vector<StarConstraint>& constraints, i
     TripleVertices(c0s, c1s, heights, bounds, triples.I.data(), triples.J.data(), triples.K.data(), count,
       determinants, xs, ys, rs);
     double bestR = -std::numeric_limits<double>::infinity();
+    if (n <= MaxCheckedAtOnce)
+    {
+      // Every vertex checked against every constraint at once costs less than the branches of the scan below; the
+      // first vertex of the largest feasible r is the same.
+      ViolatingVertices(c0s, c1s, heights, bounds, n, xs, ys, rs, count, tolerance, violating);
+      for (int q = 0; q < count; ++q)
+      {
+        if (violating[q] == 0.0 && std::abs(determinants[q]) > 1e-12 && rs[q] > bestR)
+        {
+          bestR = rs[q];
+          best[0] = xs[q];
+          best[1] = ys[q];
+        }
+      }
+      return bestR;
+    }
     int lastViolated = 0;
     for (int q = 0; q < count; ++q)
     {
