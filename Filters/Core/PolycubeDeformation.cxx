@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <memory>
 #include <numeric>
 
 namespace polycubehex
@@ -30,12 +31,12 @@ constexpr double StiffFactor = 1000.0;
 class LowerTriangleAssembler
 {
 public:
-  /// `below`: how many off-diagonal contributions to make room for.
-  LowerTriangleAssembler(int size, size_t below)
+  /// `maximumBelow`: the most off-diagonal contributions that will be added.
+  LowerTriangleAssembler(int size, size_t maximumBelow)
     : Diagonal(size, 0.0)
     , HasDiagonal(size, 0)
+    , Below(new Contribution[maximumBelow]) // left uninitialized: only what is added is read
   {
-    this->Below.reserve(below);
   }
 
   void AddDiagonal(int i, double value)
@@ -46,30 +47,32 @@ public:
   }
 
   /// Precondition: row > column.
-  void AddBelow(int row, int column, double value) { this->Below.push_back({ row, column, value }); }
+  void AddBelow(int row, int column, double value) { this->Below[this->BelowCount++] = { row, column, value }; }
 
   void Build(Eigen::SparseMatrix<double>& matrix) const
   {
     const int n = static_cast<int>(this->Diagonal.size());
     // The contributions by column, each column's in the order they were added.
     std::vector<int> start(n + 1, 0);
-    for (const Contribution& c : this->Below)
+    const Contribution* const below = this->Below.get();
+    const Contribution* const belowEnd = below + this->BelowCount;
+    for (const Contribution* c = below; c != belowEnd; ++c)
     {
-      ++start[c.Column + 1];
+      ++start[c->Column + 1];
     }
     std::partial_sum(start.begin(), start.end(), start.begin());
     std::vector<int> fill(start.begin(), start.end() - 1);
-    std::vector<std::pair<int, double>> byColumn(this->Below.size());
-    for (const Contribution& c : this->Below)
+    std::vector<std::pair<int, double>> byColumn(this->BelowCount);
+    for (const Contribution* c = below; c != belowEnd; ++c)
     {
-      byColumn[fill[c.Column]++] = { c.Row, c.Value };
+      byColumn[fill[c->Column]++] = { c->Row, c->Value };
     }
     // Per column, the diagonal, then its rows' sums in increasing row order.
     std::vector<int> outer(n + 1, 0);
     std::vector<int> inner;
     std::vector<double> values;
-    inner.reserve(this->Below.size() / 2 + n);
-    values.reserve(this->Below.size() / 2 + n);
+    inner.reserve(this->BelowCount / 2 + n);
+    values.reserve(this->BelowCount / 2 + n);
     std::vector<int> slotOfRow(n, -1), columnOfRow(n, -1);
     std::vector<std::pair<int, double>> column;
     for (int j = 0; j < n; ++j)
@@ -115,7 +118,8 @@ private:
   };
   std::vector<double> Diagonal;
   std::vector<char> HasDiagonal;
-  std::vector<Contribution> Below;
+  std::unique_ptr<Contribution[]> Below;
+  size_t BelowCount = 0;
 };
 
 // Eigen's AMDOrdering less its symmetrization: SimplicialLDLT hands its ordering the whole symmetric matrix,
