@@ -99,18 +99,20 @@ void TripleVertices(const double* __restrict c0s, const double* __restrict c1s, 
   }
 }
 
-// Per vertex q of the arrangement (TripleVertices), 1 where it violates one of the n constraints (rows of the
-// arrays) by more than `tolerance`, else 0: StarConstraint::Value's sum in its order, for all vertices at once.
+// Per vertex q of the arrangement (TripleVertices), its r where it is a candidate of the scan in ChebyshevCentre
+// (its system not singular, and no constraint violated by more than `tolerance`: StarConstraint::Value's sum in
+// its order), else −infinity; for all vertices at once. `candidateRs` is also the scratch of the violations.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
-void ViolatingVertices(const double* __restrict c0s, const double* __restrict c1s, const double* __restrict heights,
-  const double* __restrict bounds, int n, const double* __restrict xs, const double* __restrict ys,
-  const double* __restrict rs, int count, double tolerance, double* __restrict violating)
+void CandidateVertices(const double* __restrict c0s, const double* __restrict c1s, const double* __restrict heights,
+  const double* __restrict bounds, int n, const double* __restrict determinants, const double* __restrict xs,
+  const double* __restrict ys, const double* __restrict rs, int count, double tolerance,
+  double* __restrict candidateRs)
 {
   for (int q = 0; q < count; ++q)
   {
-    violating[q] = 0.0;
+    candidateRs[q] = std::abs(determinants[q]) > 1e-12 ? 0.0 : 1.0;
   }
   for (int c = 0; c < n; ++c)
   {
@@ -118,8 +120,12 @@ void ViolatingVertices(const double* __restrict c0s, const double* __restrict c1
     for (int q = 0; q < count; ++q)
     {
       const double value = ((h * rs[q] + a0 * xs[q]) + a1 * ys[q]) - b;
-      violating[q] = value < -tolerance ? 1.0 : violating[q];
+      candidateRs[q] = value < -tolerance ? 1.0 : candidateRs[q];
     }
+  }
+  for (int q = 0; q < count; ++q)
+  {
+    candidateRs[q] = candidateRs[q] == 0.0 ? rs[q] : -std::numeric_limits<double>::infinity();
   }
 }
 
@@ -391,7 +397,7 @@ double detail::ChebyshevCentre(const std::vector<StarConstraint>& constraints, i
   if (vectorized && m == 2 && n <= MaxTabulatedConstraints)
   {
     // The same vertices in the same order, all solved at once (TripleVertices). Up to MaxCheckedAtOnce
-    // constraints they are all checked at once too (ViolatingVertices); beyond, that would cost more than the scan
+    // constraints they are all checked at once too (CandidateVertices); beyond, that would cost more than the scan
     // below, where about 60% of them still reach the feasibility test, so the constraint that failed last is tried
     // first.
     const TripleTable& triples = Triples(n);
@@ -405,7 +411,7 @@ double detail::ChebyshevCentre(const std::vector<StarConstraint>& constraints, i
     double* xs = determinants + count;
     double* ys = xs + count;
     double* rs = ys + count;
-    double* violating = rs + count;
+    double* candidateRs = rs + count;
     for (int i = 0; i < n; ++i)
     {
       c0s[i] = constraints[i].Coefficients[0];
@@ -420,12 +426,12 @@ double detail::ChebyshevCentre(const std::vector<StarConstraint>& constraints, i
     {
       // Every vertex checked against every constraint at once costs less than the branches of the scan below; the
       // first vertex of the largest feasible r is the same.
-      ViolatingVertices(c0s, c1s, heights, bounds, n, xs, ys, rs, count, tolerance, violating);
+      CandidateVertices(c0s, c1s, heights, bounds, n, determinants, xs, ys, rs, count, tolerance, candidateRs);
       for (int q = 0; q < count; ++q)
       {
-        if (violating[q] == 0.0 && std::abs(determinants[q]) > 1e-12 && rs[q] > bestR)
+        if (candidateRs[q] > bestR)
         {
-          bestR = rs[q];
+          bestR = candidateRs[q];
           best[0] = xs[q];
           best[1] = ys[q];
         }
