@@ -309,8 +309,12 @@ void RelabelFlippedTriangles(const PassInput& in, PassState& state)
     std::vector<int> labels = RelabelRoundLabels(in, state);
     RepairLabeling(in.Topology, in.Triangles, in.Parameters.MinimumChartArea, 50, labels);
     LabelingCheck check = CheckLabeling(in.Mesh, in.Topology, in.Triangles, labels);
+    if (!check.Valid())
+    {
+      break;
+    }
     PolycubeSurface candidate = DeformToPolycube(in.Mesh, in.Topology, labels, in.LabelSpace);
-    if (!check.Valid() || candidate.FlippedTriangles >= state.Surface.FlippedTriangles)
+    if (candidate.FlippedTriangles >= state.Surface.FlippedTriangles)
     {
       break;
     }
