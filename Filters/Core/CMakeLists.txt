@@ -42,6 +42,7 @@ add_library(PolycubeHexCore STATIC
   SurfaceProjection.cxx
   SurfaceRefinement.cxx
   SurfaceSmoothing.cxx
+  SymmetricSystem.cxx
   TriangleMesh.cxx)
 set_target_properties(PolycubeHexCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(PolycubeHexCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")

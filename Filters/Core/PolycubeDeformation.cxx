@@ -4,15 +4,14 @@
 #include "PolycubeLabeling.h"
 #include "PolycubeUntangling.h"
 #include "SegmentConnectivity.h"
+#include "SymmetricSystem.h"
 #include "UnionFind.h"
 
-#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 #include <algorithm>
 #include <array>
-#include <memory>
 #include <numeric>
 
 namespace polycubehex
@@ -24,116 +23,6 @@ constexpr int RelaxationSweeps = 30;
 constexpr int UntanglingSweeps = 50;
 // Weight of an edge-length target against one edge equation of the same length (both are relative).
 constexpr double StiffFactor = 1000.0;
-
-// The lower triangle of a symmetric sparse matrix from its entries' contributions, each entry the sum of its
-// contributions in the order they were added: the bits of Eigen's setFromTriplets on the same contributions,
-// with the diagonal summed in place and only the off-diagonal ones sorted into columns.
-class LowerTriangleAssembler
-{
-public:
-  /// `maximumBelow`: the most off-diagonal contributions that will be added.
-  LowerTriangleAssembler(int size, size_t maximumBelow)
-    : Diagonal(size, 0.0)
-    , HasDiagonal(size, 0)
-    , Below(new Contribution[maximumBelow]) // left uninitialized: only what is added is read
-  {
-  }
-
-  void AddDiagonal(int i, double value)
-  {
-    // Every contribution here is positive, so 0 + value is value, as the first triplet's value would be.
-    this->Diagonal[i] += value;
-    this->HasDiagonal[i] = 1;
-  }
-
-  /// Precondition: row > column.
-  void AddBelow(int row, int column, double value) { this->Below[this->BelowCount++] = { row, column, value }; }
-
-  void Build(Eigen::SparseMatrix<double>& matrix) const
-  {
-    const int n = static_cast<int>(this->Diagonal.size());
-    // The contributions by column, each column's in the order they were added.
-    std::vector<int> start(n + 1, 0);
-    const Contribution* const below = this->Below.get();
-    const Contribution* const belowEnd = below + this->BelowCount;
-    for (const Contribution* c = below; c != belowEnd; ++c)
-    {
-      ++start[c->Column + 1];
-    }
-    std::partial_sum(start.begin(), start.end(), start.begin());
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    std::vector<std::pair<int, double>> byColumn(this->BelowCount);
-    for (const Contribution* c = below; c != belowEnd; ++c)
-    {
-      byColumn[fill[c->Column]++] = { c->Row, c->Value };
-    }
-    // Per column, the diagonal, then its rows' sums in increasing row order.
-    std::vector<int> outer(n + 1, 0);
-    std::vector<int> inner;
-    std::vector<double> values;
-    inner.reserve(this->BelowCount / 2 + n);
-    values.reserve(this->BelowCount / 2 + n);
-    std::vector<int> slotOfRow(n, -1), columnOfRow(n, -1);
-    std::vector<std::pair<int, double>> column;
-    for (int j = 0; j < n; ++j)
-    {
-      column.clear();
-      for (int k = start[j]; k < start[j + 1]; ++k)
-      {
-        const int row = byColumn[k].first;
-        if (columnOfRow[row] != j)
-        {
-          columnOfRow[row] = j;
-          slotOfRow[row] = static_cast<int>(column.size());
-          column.push_back(byColumn[k]);
-        }
-        else
-        {
-          column[slotOfRow[row]].second += byColumn[k].second;
-        }
-      }
-      std::sort(column.begin(), column.end(),
-        [](const std::pair<int, double>& a, const std::pair<int, double>& b) { return a.first < b.first; });
-      if (this->HasDiagonal[j])
-      {
-        inner.push_back(j);
-        values.push_back(this->Diagonal[j]);
-      }
-      for (const std::pair<int, double>& entry : column)
-      {
-        inner.push_back(entry.first);
-        values.push_back(entry.second);
-      }
-      outer[j + 1] = static_cast<int>(inner.size());
-    }
-    matrix = Eigen::Map<const Eigen::SparseMatrix<double>>(
-      n, n, static_cast<Eigen::Index>(inner.size()), outer.data(), inner.data(), values.data());
-  }
-
-private:
-  struct Contribution
-  {
-    int Row, Column;
-    double Value;
-  };
-  std::vector<double> Diagonal;
-  std::vector<char> HasDiagonal;
-  std::unique_ptr<Contribution[]> Below;
-  size_t BelowCount = 0;
-};
-
-// Eigen's AMDOrdering less its symmetrization: SimplicialLDLT hands its ordering the whole symmetric matrix,
-// whose pattern is already that of A + Aᵀ, which AMDOrdering would build again. The same permutation.
-struct SymmetricAMDOrdering
-{
-  using PermutationType = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
-  template <typename Symmetric>
-  void operator()(const Symmetric& symmetric, PermutationType& permutation) const
-  {
-    Eigen::SparseMatrix<double, Eigen::ColMajor, int> workspace = symmetric; // the AMD routine works in place
-    Eigen::internal::minimum_degree_ordering(workspace, permutation);
-  }
-};
 }
 
 std::vector<PolycubeEdgeCurve> PolycubeEdgeCurves(const TriangleMesh& mesh, const MeshTopology& topology,

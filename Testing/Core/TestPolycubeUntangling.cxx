@@ -169,7 +169,8 @@ void TestParallelChains()
 
 
 // Star programs like the untangling's (unit in-plane normals, r's coefficient -1, the neighbours' box), some with
-// repeated and parallel constraints so that vertices tie, solved by both enumerations.
+// repeated and parallel constraints so that vertices tie, solved by both enumerations: the vectorized one checks
+// the vertices of up to 16 constraints all at once and scans those of 17 to 32.
 void TestChebyshevCentres()
 {
   std::mt19937 random(17);
