@@ -53,8 +53,7 @@ def describe(name, polycube):
 
 def hashes(arguments):
     from polycubehex import io, vtkCurveSkeleton
-    from vtkmodules.vtkCommonTransforms import vtkTransform
-    from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
+    from random_poses import turned
     for path in arguments.models:
         if not os.path.exists(path):
             print(f"skipped {path}: no such file (the shared data live in ../shared/data)", file=sys.stderr)
@@ -74,13 +73,7 @@ def hashes(arguments):
             return
         surface = io.read_surface(path)
         for degrees, axis in FERTILITY_POSES:
-            transform = vtkTransform()
-            transform.RotateWXYZ(degrees, *axis)
-            posed = vtkTransformPolyDataFilter()
-            posed.SetInputData(surface)
-            posed.SetTransform(transform)
-            posed.Update()
-            polycube = polycube_filter(posed.GetOutput())
+            polycube = polycube_filter(turned(surface, degrees, axis))
             polycube.Update()
             describe(f"fertility at {degrees}°", polycube)
 

@@ -50,18 +50,23 @@ def read_models(paths):
         yield path, io.read_surface(path)
 
 
+def turned(surface, degrees, axis):
+    """The surface turned by `degrees` about `axis` (vtkTransform.RotateWXYZ's rotation)."""
+    transform = vtkTransform()
+    transform.RotateWXYZ(degrees, *axis)
+    rotate = vtkTransformPolyDataFilter()
+    rotate.SetTransform(transform)
+    rotate.SetInputData(surface)
+    rotate.Update()
+    return rotate.GetOutput()
+
+
 def random_pose(surface, seed):
     """The surface turned by seed's rotation; returns (surface, axis, angle in degrees)."""
     rng = np.random.default_rng(seed)
     axis = rng.normal(size=3)
     angle = rng.uniform(0.0, 180.0)
-    transform = vtkTransform()
-    transform.RotateWXYZ(angle, *axis)
-    rotate = vtkTransformPolyDataFilter()
-    rotate.SetTransform(transform)
-    rotate.SetInputData(surface)
-    rotate.Update()
-    return rotate.GetOutput(), axis / np.linalg.norm(axis), angle
+    return turned(surface, angle, axis), axis / np.linalg.norm(axis), angle
 
 
 def kept_frames(field):
