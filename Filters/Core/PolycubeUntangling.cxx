@@ -402,7 +402,7 @@ double detail::ChebyshevCentre(const std::vector<StarConstraint>& constraints, i
     // first.
     const TripleTable& triples = Triples(n);
     const int count = static_cast<int>(triples.I.size());
-    scratch.resize(4 * static_cast<size_t>(count + n) + (n <= MaxCheckedAtOnce ? count : 0));
+    scratch.resize(4 * static_cast<size_t>(n) + 5 * static_cast<size_t>(count));
     double* c0s = scratch.data();
     double* c1s = c0s + n;
     double* heights = c1s + n;
