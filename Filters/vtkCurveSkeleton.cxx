@@ -1,7 +1,7 @@
 #include "vtkCurveSkeleton.h"
 
-#include "MeanCurvatureSkeleton.h"
-#include "SkeletonFrames.h"
+#include "Skeleton/MeanCurvatureSkeleton.h"
+#include "Skeleton/SkeletonFrames.h"
 #include "vtkPolycubeHexSurface.h"
 
 #include <vtkCellArray.h>

@@ -1,9 +1,9 @@
 #include "vtkGHBECVTPolycube.h"
 
-#include "LabelSpace.h"
-#include "Polycube.h"
-#include "SkeletonFrames.h"
-#include "SkeletonGraph.h"
+#include "Polycube/LabelSpace.h"
+#include "Polycube/Polycube.h"
+#include "Skeleton/SkeletonFrames.h"
+#include "Skeleton/SkeletonGraph.h"
 #include "vtkCurveSkeleton.h"
 #include "vtkPolycubeHexSurface.h"
 
@@ -102,117 +102,94 @@ int vtkGHBECVTPolycube::FillInputPortInformation(int port, vtkInformation* info)
   return 1;
 }
 
-int vtkGHBECVTPolycube::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* skeletonInput = vtkPolyData::GetData(inputVector[1], 0);
-  vtkPolyData* labeled = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* polycube = vtkPolyData::GetData(outputVector, 1);
-
-  polycubehex::CheckedSurface surface;
-  if (!polycubehex::ExtractCheckedSurface(this, input, surface))
-  {
-    return 0;
-  }
-  const int refinementRounds = polycubehex::RefineCheckedSurface(this, surface, this->MaximumRingArea);
+// Per triangle, the label space of its skeleton point (SkeletonLabelSpace): from the skeleton on input port 1, or
+// from one computed here when nothing is connected. False, with an error reported, when the skeleton is unusable.
+bool LabelSpaceFromSkeleton(vtkGHBECVTPolycube* self, vtkPolyData* input, vtkPolyData* skeletonInput,
+  const polycubehex::CheckedSurface& surface, std::vector<Eigen::Matrix3d>& labelSpace)
+{
   const polycubehex::TriangleMesh& mesh = surface.Mesh;
   const int nt = mesh.NumberOfTriangles();
-
-  std::vector<Eigen::Matrix3d> labelSpace;
-  if (this->UseCurveSkeleton)
+  vtkSmartPointer<vtkPolyData> skeleton = skeletonInput;
+  vtkSmartPointer<vtkDataArray> triangleSkeleton = surface.Cells->GetCellData()->GetArray("SkeletonPointId");
+  if (!skeleton)
   {
-    vtkSmartPointer<vtkPolyData> skeleton = skeletonInput;
-    vtkSmartPointer<vtkDataArray> triangleSkeleton = surface.Cells->GetCellData()->GetArray("SkeletonPointId");
-    if (!skeleton)
+    vtkNew<vtkPolyData> clean;
+    polycubehex::BuildSurfaceOutput(input, surface, clean);
+    vtkNew<vtkCurveSkeleton> skeletonizer;
+    skeletonizer->SetInputData(clean);
+    skeletonizer->Update();
+    skeleton = skeletonizer->GetOutput(0);
+    triangleSkeleton = skeletonizer->GetOutput(1)->GetCellData()->GetArray("SkeletonPointId");
+    if (skeleton->GetNumberOfPoints() == 0 || !triangleSkeleton)
     {
-      vtkNew<vtkPolyData> clean;
-      polycubehex::BuildSurfaceOutput(input, surface, clean);
-      vtkNew<vtkCurveSkeleton> skeletonizer;
-      skeletonizer->SetInputData(clean);
-      skeletonizer->Update();
-      skeleton = skeletonizer->GetOutput(0);
-      triangleSkeleton = skeletonizer->GetOutput(1)->GetCellData()->GetArray("SkeletonPointId");
-      if (skeleton->GetNumberOfPoints() == 0 || !triangleSkeleton)
-      {
-        vtkErrorMacro("The curve skeleton of the input could not be computed.");
-        return 0;
-      }
-    }
-    polycubehex::SkeletonGraph graph;
-    polycubehex::SkeletonFrames frames;
-    std::vector<double> radius;
-    const std::string problem = ReadSkeleton(skeleton, graph, frames, radius);
-    if (!problem.empty())
-    {
-      vtkErrorMacro("Input port 1 is not a curve skeleton (output 0 of vtkCurveSkeleton): " << problem << ".");
-      return 0;
-    }
-    if (!triangleSkeleton || triangleSkeleton->GetNumberOfTuples() != nt)
-    {
-      vtkErrorMacro("With a skeleton on input port 1, input port 0 needs the cell data SkeletonPointId: connect "
-                    "output 1 of the same vtkCurveSkeleton to input port 0.");
-      return 0;
-    }
-    std::vector<int> skeletonPoint(nt);
-    for (int t = 0; t < nt; ++t)
-    {
-      skeletonPoint[t] = static_cast<int>(triangleSkeleton->GetTuple1(t));
-      if (skeletonPoint[t] < 0 || skeletonPoint[t] >= graph.NumberOfPoints())
-      {
-        vtkErrorMacro("SkeletonPointId " << skeletonPoint[t] << " of triangle " << t
-                                         << " refers to no point of the skeleton on input port 1.");
-        return 0;
-      }
-    }
-    const std::vector<Eigen::Matrix3d> pointSpace = polycubehex::SkeletonLabelSpace(mesh, skeletonPoint, graph, frames, radius);
-    labelSpace.resize(nt);
-    for (int t = 0; t < nt; ++t)
-    {
-      labelSpace[t] = pointSpace[skeletonPoint[t]];
+      vtkErrorWithObjectMacro(self, "The curve skeleton of the input could not be computed.");
+      return false;
     }
   }
-  this->UpdateProgress(0.2);
-
-  std::vector<int> segments;
-  if (this->UsePreSegmentation)
+  polycubehex::SkeletonGraph graph;
+  polycubehex::SkeletonFrames frames;
+  std::vector<double> radius;
+  const std::string problem = ReadSkeleton(skeleton, graph, frames, radius);
+  if (!problem.empty())
   {
-    vtkDataArray* ids = surface.Cells->GetCellData()->GetArray("SegmentId");
-    if (!ids || ids->GetNumberOfTuples() != nt)
+    vtkErrorWithObjectMacro(
+      self, "Input port 1 is not a curve skeleton (output 0 of vtkCurveSkeleton): " << problem << ".");
+    return false;
+  }
+  if (!triangleSkeleton || triangleSkeleton->GetNumberOfTuples() != nt)
+  {
+    vtkErrorWithObjectMacro(self,
+      "With a skeleton on input port 1, input port 0 needs the cell data SkeletonPointId: connect "
+      "output 1 of the same vtkCurveSkeleton to input port 0.");
+    return false;
+  }
+  std::vector<int> skeletonPoint(nt);
+  for (int t = 0; t < nt; ++t)
+  {
+    skeletonPoint[t] = static_cast<int>(triangleSkeleton->GetTuple1(t));
+    if (skeletonPoint[t] < 0 || skeletonPoint[t] >= graph.NumberOfPoints())
     {
-      vtkErrorMacro("UsePreSegmentation is on but the input has no cell data SegmentId (from vtkSLOSegmentation).");
-      return 0;
-    }
-    segments.resize(nt);
-    for (int t = 0; t < nt; ++t)
-    {
-      segments[t] = static_cast<int>(ids->GetTuple1(t));
+      vtkErrorWithObjectMacro(self,
+        "SkeletonPointId " << skeletonPoint[t] << " of triangle " << t
+                           << " refers to no point of the skeleton on input port 1.");
+      return false;
     }
   }
-
-  polycubehex::PolycubeParameters parameters;
-  parameters.Lambda = this->Lambda;
-  parameters.RingSize = this->RingSize;
-  parameters.Tolerance = this->Tolerance;
-  parameters.MaxIterations = this->MaxIterations;
-  parameters.MinimumChartArea = this->MinimumChartArea;
-  parameters.MaxRepairIterations = this->MaxRepairIterations;
-  parameters.SearchReach = this->SearchReach;
-  parameters.SmoothingIterations = this->SmoothingIterations;
-  polycubehex::PolycubeResult result;
-  bool usedSkeleton = false;
-  try
+  const std::vector<Eigen::Matrix3d> pointSpace =
+    polycubehex::SkeletonLabelSpace(mesh, skeletonPoint, graph, frames, radius);
+  labelSpace.resize(nt);
+  for (int t = 0; t < nt; ++t)
   {
-    result = polycubehex::ConstructPolycubeWithFallback(mesh, labelSpace, segments, parameters, usedSkeleton,
-      [this](double f) { this->UpdateProgress(0.2 + 0.8 * f); }, surface.Topology.get());
+    labelSpace[t] = pointSpace[skeletonPoint[t]];
   }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro("Polycube construction failed: " << e.what());
-    return 0;
-  }
+  return true;
+}
 
-  polycubehex::BuildSurfaceOutput(input, surface, labeled);
+// The pre-segments (cell data SegmentId of vtkSLOSegmentation). False, with an error reported, when absent.
+bool ReadSegments(vtkGHBECVTPolycube* self, const polycubehex::CheckedSurface& surface, std::vector<int>& segments)
+{
+  const int nt = surface.Mesh.NumberOfTriangles();
+  vtkDataArray* ids = surface.Cells->GetCellData()->GetArray("SegmentId");
+  if (!ids || ids->GetNumberOfTuples() != nt)
+  {
+    vtkErrorWithObjectMacro(
+      self, "UsePreSegmentation is on but the input has no cell data SegmentId (from vtkSLOSegmentation).");
+    return false;
+  }
+  segments.resize(nt);
+  for (int t = 0; t < nt; ++t)
+  {
+    segments[t] = static_cast<int>(ids->GetTuple1(t));
+  }
+  return true;
+}
+
+// Output 0's arrays: the labels and charts, the polycube coordinates, and the figures in field data.
+void AddPolycubeArrays(const polycubehex::PolycubeResult& result, bool usedSkeleton, int refinementRounds,
+  vtkPolyData* labeled)
+{
   polycubehex::AddArray<vtkIntArray>(labeled->GetCellData(), "PolycubeLabel", result.Labels);
   polycubehex::AddArray<vtkIntArray>(labeled->GetCellData(), "ChartId", result.Charts);
   labeled->GetCellData()->SetActiveScalars("PolycubeLabel");
@@ -252,7 +229,60 @@ int vtkGHBECVTPolycube::RequestData(
     reasons->InsertNextValue(r);
   }
   field->AddArray(reasons);
+}
+} // namespace
 
+int vtkGHBECVTPolycube::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* skeletonInput = vtkPolyData::GetData(inputVector[1], 0);
+  vtkPolyData* labeled = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* polycube = vtkPolyData::GetData(outputVector, 1);
+
+  polycubehex::CheckedSurface surface;
+  if (!polycubehex::ExtractCheckedSurface(this, input, surface))
+  {
+    return 0;
+  }
+  const int refinementRounds = polycubehex::RefineCheckedSurface(this, surface, this->MaximumRingArea);
+  const polycubehex::TriangleMesh& mesh = surface.Mesh;
+  std::vector<Eigen::Matrix3d> labelSpace;
+  if (this->UseCurveSkeleton && !LabelSpaceFromSkeleton(this, input, skeletonInput, surface, labelSpace))
+  {
+    return 0;
+  }
+  this->UpdateProgress(0.2);
+  std::vector<int> segments;
+  if (this->UsePreSegmentation && !ReadSegments(this, surface, segments))
+  {
+    return 0;
+  }
+
+  polycubehex::PolycubeParameters parameters;
+  parameters.Lambda = this->Lambda;
+  parameters.RingSize = this->RingSize;
+  parameters.Tolerance = this->Tolerance;
+  parameters.MaxIterations = this->MaxIterations;
+  parameters.MinimumChartArea = this->MinimumChartArea;
+  parameters.MaxRepairIterations = this->MaxRepairIterations;
+  parameters.SearchReach = this->SearchReach;
+  parameters.SmoothingIterations = this->SmoothingIterations;
+  polycubehex::PolycubeResult result;
+  bool usedSkeleton = false;
+  try
+  {
+    result = polycubehex::ConstructPolycubeWithFallback(mesh, labelSpace, segments, parameters, usedSkeleton,
+      [this](double f) { this->UpdateProgress(0.2 + 0.8 * f); }, surface.Topology.get());
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Polycube construction failed: " << e.what());
+    return 0;
+  }
+
+  polycubehex::BuildSurfaceOutput(input, surface, labeled);
+  AddPolycubeArrays(result, usedSkeleton, refinementRounds, labeled);
   polycube->ShallowCopy(labeled);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();

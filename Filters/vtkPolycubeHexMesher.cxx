@@ -1,6 +1,6 @@
 #include "vtkPolycubeHexMesher.h"
 
-#include "HexMesher.h"
+#include "Hex/HexMesher.h"
 #include "vtkPolycubeHexSurface.h"
 
 #include <vtkCellArray.h>

@@ -1,6 +1,6 @@
 #include "vtkPolycubeHexSurface.h"
 
-#include "SurfaceRefinement.h"
+#include "Mesh/SurfaceRefinement.h"
 
 #include <vtkAbstractArray.h>
 #include <vtkAlgorithm.h>

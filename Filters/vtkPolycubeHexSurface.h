@@ -10,8 +10,8 @@
 #ifndef vtkPolycubeHexSurface_h
 #define vtkPolycubeHexSurface_h
 
-#include "SurfaceCheck.h"
-#include "TriangleMesh.h"
+#include "Mesh/SurfaceCheck.h"
+#include "Mesh/TriangleMesh.h"
 
 #include <vtkDataSetAttributes.h>
 #include <vtkNew.h>

@@ -1,6 +1,6 @@
 #include "vtkSLOSegmentation.h"
 
-#include "SLOSegmentation.h"
+#include "Segmentation/SLOSegmentation.h"
 #include "vtkPolycubeHexSurface.h"
 
 #include <vtkCellData.h>

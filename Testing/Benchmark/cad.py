@@ -13,7 +13,7 @@ each face one polygon before triangulation); by default all of them but the thre
 96 and 200 sides for the cylinder, 8 for the sphere and 4, 8, 16, 32 and 64 for the cone. "2-ring" is the largest
 fraction of the area that a triangle and its two rings cover, above MaximumRingArea vtkGHBECVTPolycube refines the
 surface; "refined" is the triangles the polycube was built on. --max-ring-area 1 turns the refinement off (the
-pipeline before session 22).
+pipeline as it was without it).
 """
 
 import argparse

@@ -1,7 +1,9 @@
-"""Two checks for speed work on vtkGHBECVTPolycube: is a change exact, and is it faster.
+"""Checks for restructuring and speed work: is a change exact, and is it faster.
 
     PYTHONPATH=build/vtk/lib/python3/dist-packages /usr/bin/python3 Testing/Benchmark/polycube_checks.py \
         hashes [--poses] MODEL...
+    PYTHONPATH=build/vtk/lib/python3/dist-packages /usr/bin/python3 Testing/Benchmark/polycube_checks.py \
+        hexes MODEL...
     /usr/bin/python3 Testing/Benchmark/polycube_checks.py ab --trees TREE_A TREE_B [--processes N] [--runs R] MODEL
 
 hashes: per model and pass (the skeleton's frames given, then UseCurveSkeleton off), the SHA-1 of the output's
@@ -9,11 +11,15 @@ PolycubeCoordinates and PolycubeLabel, with charts, corners and validity; --pose
 ../shared/data) in the three rotated poses of Filters.TestPolycubeHexMesherSharedData, skeleton computed by the
 filter. Two builds' outputs diffed line for line say whether a change left every polycube the same bit for bit.
 
+hexes: per model, the whole method at its defaults (polycubehex.mesh_surface, as the command runs it): the SHA-1
+of the hex mesh's points, cells and ScaledJacobian, with its hexes, minimum and mean scaled Jacobian and
+Hausdorff distance: the same check for the hex mesher.
+
 ab: the filter's seconds on MODEL (skeleton given) in two build trees (each a source tree with build/vtk built),
 as N processes per tree, alternating, each running the filter R times; per process the fastest run is kept, and
 the medians of those are printed with the median CPU-seconds. Processes are what vary on this VM: one runs every
-repetition about a quarter slower than the next (Testing/Benchmark/README.md, session 25), so one process proves
-nothing.
+repetition about a quarter slower than the next (Testing/Benchmark/README.md, "Timing on this VM"), so one process
+proves nothing.
 """
 
 import argparse
@@ -78,6 +84,28 @@ def hashes(arguments):
             describe(f"fertility at {degrees}°", polycube)
 
 
+def hexes(arguments):
+    import polycubehex
+    from polycubehex import io
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    for path in arguments.models:
+        if not os.path.exists(path):
+            print(f"skipped {path}: no such file (the shared data live in ../shared/data)", file=sys.stderr)
+            continue
+        grid, report = polycubehex.mesh_surface(io.read_surface(path))
+        if grid is None:
+            print(f"{os.path.basename(path):34s} failed: {report['error']}", flush=True)
+            continue
+        digest = hashlib.sha1()
+        digest.update(vtk_to_numpy(grid.GetPoints().GetData()).tobytes())
+        digest.update(vtk_to_numpy(grid.GetCells().GetConnectivityArray()).tobytes())
+        digest.update(vtk_to_numpy(grid.GetCellData().GetArray("ScaledJacobian")).tobytes())
+        quality = report["hex"]
+        print(f"{os.path.basename(path):34s} {digest.hexdigest()[:16]}  hexes {quality['cells']:6d}  "
+              f"SJ min {quality['min_scaled_jacobian']:.4f} mean {quality['mean_scaled_jacobian']:.4f}  "
+              f"Hausdorff {100 * quality['hausdorff_relative']:.2f}%", flush=True)
+
+
 def seconds(arguments):
     """One process of `ab`: the filter's wall and CPU seconds, R times, one line of "wall cpu" pairs."""
     from polycubehex import io, vtkCurveSkeleton
@@ -117,6 +145,8 @@ def main():
     hashes_parser = commands.add_parser("hashes")
     hashes_parser.add_argument("--poses", action="store_true")
     hashes_parser.add_argument("models", nargs="*")
+    hexes_parser = commands.add_parser("hexes")
+    hexes_parser.add_argument("models", nargs="*")
     ab_parser = commands.add_parser("ab")
     ab_parser.add_argument("--trees", nargs=2, required=True)
     ab_parser.add_argument("--processes", type=int, default=10)
@@ -126,7 +156,7 @@ def main():
     seconds_parser.add_argument("--runs", type=int, default=3)
     seconds_parser.add_argument("model")
     arguments = parser.parse_args()
-    {"hashes": hashes, "ab": ab, "seconds": seconds}[arguments.command](arguments)
+    {"hashes": hashes, "hexes": hexes, "ab": ab, "seconds": seconds}[arguments.command](arguments)
 
 
 if __name__ == "__main__":

@@ -1,7 +1,7 @@
 // The boundary-enhanced CVT, its seeding, PAM and the connectivity step against known answers.
-#include "BoundaryEnhancedCVT.h"
-#include "KMedoids.h"
-#include "SegmentConnectivity.h"
+#include "Segmentation/BoundaryEnhancedCVT.h"
+#include "Segmentation/KMedoids.h"
+#include "Segmentation/SegmentConnectivity.h"
 #include "TestHarness.h"
 #include "TestMeshes.h"
 

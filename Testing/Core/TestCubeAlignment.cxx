@@ -2,7 +2,7 @@
 // an axis; 1 is the maximum), the frame times the rotation a diagonal of signs (the axes in the order of the
 // extents, x longest) — while the identity scores below 1 on the rotated box; an axis-aligned box keeps the world's
 // axes.
-#include "CubeAlignment.h"
+#include "Polycube/CubeAlignment.h"
 #include "TestHarness.h"
 
 #include <cmath>

@@ -2,7 +2,7 @@
 // sin θ and sin θ; mirrored: -1), the boundary quads of two hexes (10, outward, none between them), and the
 // moving-corner samples: the bits of HexCornerJacobians at construction and after each move, for every corner of
 // randomly distorted hexes, each moved many times, some moves inverting the hex.
-#include "HexMesh.h"
+#include "Hex/HexMesh.h"
 #include "TestHarness.h"
 
 #include <Eigen/Dense>

@@ -3,7 +3,7 @@
 // occur); the dot product gives the bits of Eigen's when Eigen reduces over packets of two doubles (SSE2, this
 // project's build). And MinimizeLBFGS reaches the minima of Rosenbrock's function, (1, 1), and of a convex
 // quadratic, A⁻¹b.
-#include "LBFGS.h"
+#include "Numerics/LBFGS.h"
 #include "TestHarness.h"
 
 #include <Eigen/Dense>

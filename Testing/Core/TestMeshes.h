@@ -2,7 +2,7 @@
 #ifndef PolycubeHex_TestMeshes_h
 #define PolycubeHex_TestMeshes_h
 
-#include "TriangleMesh.h"
+#include "Mesh/TriangleMesh.h"
 
 #include <algorithm>
 #include <array>

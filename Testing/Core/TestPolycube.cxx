@@ -4,7 +4,7 @@
 // beyond repair, with a count above twelve times what the patch stage takes. The same sphere in its own frame
 // gives a valid polycube: a box, 6 charts and 8 corners, at the stages' reach 1 and 3. A pass stopped after its
 // first fit says nothing of the reach (Folds not applicable): more reach cannot change a first fit.
-#include "Polycube.h"
+#include "Polycube/Polycube.h"
 #include "TestHarness.h"
 #include "TestMeshes.h"
 

@@ -5,9 +5,9 @@
 // returned without the single-vertex untangling. The fit of a sphere with scattered wrong labels (solves, chart
 // relaxation and single-vertex untangling, each in parallel) gives the same coordinates bit for bit on one thread
 // and on all.
-#include "Curvature.h"
-#include "Parallel.h"
-#include "PolycubeDeformation.h"
+#include "Mesh/Curvature.h"
+#include "Common/Parallel.h"
+#include "Polycube/PolycubeDeformation.h"
 #include "TestHarness.h"
 #include "TestMeshes.h"
 

@@ -3,9 +3,9 @@
 // and the check give the same labels, counts and corners as plain versions of them (every triangle swept every
 // time, chart adjacency in ordered maps and sets), on that sphere and on scattered labels of a subdivided box.
 // On a cone, the labels that no normal asks for: the stray generator and the apex's cap (TestCone).
-#include "Curvature.h"
-#include "PolycubeLabeling.h"
-#include "SegmentConnectivity.h"
+#include "Mesh/Curvature.h"
+#include "Polycube/PolycubeLabeling.h"
+#include "Segmentation/SegmentConnectivity.h"
 #include "TestHarness.h"
 #include "TestMeshes.h"
 
@@ -26,7 +26,8 @@ bool Opposite(int a, int b)
   return a != b && a / 2 == b / 2;
 }
 
-// RepairLabeling as written before session 16 (PolycubeLabeling.h documents the moves).
+// RepairLabeling as written before its incremental rewrite, which must give the same labels (PolycubeLabeling.h
+// documents the moves).
 int PlainRepair(const MeshTopology& topology, const WeightedGraph& triangles, double minimumChartArea, int maxPasses,
   std::vector<int>& labels)
 {

@@ -1,7 +1,7 @@
 // PolycubeQuantization: chart planes go to integers in order, distinct planes never share an integer even when
 // rounding would merge them (a step of a fifth of a cell), coplanar charts share theirs, and every chart stays
 // planar at its integer.
-#include "PolycubeQuantization.h"
+#include "Hex/PolycubeQuantization.h"
 #include "TestHarness.h"
 
 #include <cmath>

@@ -4,8 +4,9 @@
 // cache, and a second call reuses the cached layouts. ParallelFor runs every task once and passes exceptions on;
 // ParallelChains runs each chain's steps in order. The stars' Chebyshev centres come out the same, bit for bit, from
 // the vectorized enumeration and from the vertex-by-vertex one, ties included.
-#include "Parallel.h"
-#include "PolycubeUntangling.h"
+#include "Common/Parallel.h"
+#include "Polycube/PatchUntangling.h"
+#include "Polycube/PolycubeUntangling.h"
 #include "TestHarness.h"
 
 #include <algorithm>

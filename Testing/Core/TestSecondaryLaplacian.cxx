@@ -1,7 +1,7 @@
 // Curvature tensors, the Secondary Laplace Operator and its eigen solve against closed-form answers.
-#include "Curvature.h"
-#include "SecondaryLaplacian.h"
-#include "SpectralEmbedding.h"
+#include "Mesh/Curvature.h"
+#include "Segmentation/SecondaryLaplacian.h"
+#include "Segmentation/SpectralEmbedding.h"
 #include "TestHarness.h"
 #include "TestMeshes.h"
 

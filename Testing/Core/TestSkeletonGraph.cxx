@@ -1,6 +1,6 @@
 // Skeleton graph utilities and local frames on graphs whose answers are known in closed form.
-#include "SkeletonFrames.h"
-#include "SkeletonGraph.h"
+#include "Skeleton/SkeletonFrames.h"
+#include "Skeleton/SkeletonGraph.h"
 #include "TestHarness.h"
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // The shared input check on deliberately broken meshes: each finds exactly its defect, with the right count,
 // and the lossless repairs do what they say; a valid surface's topology is handed out as built from the output.
-#include "SurfaceCheck.h"
+#include "Mesh/SurfaceCheck.h"
 #include "TestHarness.h"
 #include "TestMeshes.h"
 

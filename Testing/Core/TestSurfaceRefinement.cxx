@@ -13,10 +13,10 @@
 // The polycube of the raw cylinder, in world axes, gives 20 cap triangles the side's labels and maps one to 1.5%
 // of its area. That of the refined one labels every cap triangle ±z, the cylinder's axis, and keeps every
 // triangle above a tenth of its area (0.54), more than ten times the raw one's smallest ratio.
-#include "Curvature.h"
-#include "Polycube.h"
-#include "SurfaceCheck.h"
-#include "SurfaceRefinement.h"
+#include "Mesh/Curvature.h"
+#include "Polycube/Polycube.h"
+#include "Mesh/SurfaceCheck.h"
+#include "Mesh/SurfaceRefinement.h"
 #include "TestHarness.h"
 #include "TestMeshes.h"
 

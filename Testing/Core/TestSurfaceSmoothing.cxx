@@ -11,8 +11,8 @@
 // The polycube fallback (Polycube.h, "Noise"): on that sphere with noise of RMS 1.5 edge lengths the construction
 // without smoothing gives no valid polycube, and no pass, pose or reach does; ConstructPolycubeWithFallback gives
 // a valid one from a smoothed copy — a box, 6 charts and 8 corners, at 10 iterations — on the input's triangles.
-#include "Polycube.h"
-#include "SurfaceSmoothing.h"
+#include "Polycube/Polycube.h"
+#include "Mesh/SurfaceSmoothing.h"
 #include "TestHarness.h"
 #include "TestMeshes.h"
 

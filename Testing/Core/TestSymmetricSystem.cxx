@@ -3,7 +3,7 @@
 // of both signs, a -0), LowerTriangleAssembler gives the matrix of Eigen's setFromTriplets on the same
 // contributions byte for byte, structure and values; SymmetricAMDOrdering gives AMDOrdering's permutation, and
 // SimplicialLDLT with it the same solution bits.
-#include "SymmetricSystem.h"
+#include "Numerics/SymmetricSystem.h"
 #include "TestHarness.h"
 
 #include <Eigen/SparseCholesky>

@@ -2,7 +2,7 @@
 // against plain versions (breadth-first search, sorting all pairs) on an icosphere.
 #include "TestHarness.h"
 #include "TestMeshes.h"
-#include "TriangleMesh.h"
+#include "Mesh/TriangleMesh.h"
 
 #include <algorithm>
 #include <cmath>

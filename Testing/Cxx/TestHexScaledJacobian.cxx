@@ -1,8 +1,8 @@
-// The smoothing's scaled Jacobian (Filters/Core/HexMesh.h) against Verdict's, which the filter reports: on
+// The smoothing's scaled Jacobian (Filters/Core/Hex/HexMesh.h) against Verdict's, which the filter reports: on
 // random distortions of a cube, from mild to inverted, the two agree; and on a hex from a real mesh (the
 // rocker arm's, rescaled: two top edges collapsed to a wedge) every corner is positive and only the centre
 // sample sees the fold.
-#include "HexMesh.h"
+#include "Hex/HexMesh.h"
 
 #include <vtkHexahedron.h>
 #include <vtkMeshQuality.h>

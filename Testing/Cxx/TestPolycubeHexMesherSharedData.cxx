@@ -6,7 +6,7 @@
 // Then fertility in three rotated poses where only a cube-aligned pose of its own gives a valid polycube (its axes
 // rotated against the input's): where the lattice folded a short polycube edge (117°), where the default cells
 // left a nearly flat hex (30° about z), and where the skeleton's frames gave the polycube and the lattice folded it
-// (14.55°, until session 24): meshed all the same, with the authors' figures. Skipped when the folder is absent.
+// (14.55°, with the patch layouts' earlier ε schedule): meshed all the same, with the authors' figures. Skipped when the folder is absent.
 #include "FilterTesting.h"
 #include "vtkGHBECVTPolycube.h"
 #include "vtkPolycubeHexMesher.h"
@@ -75,7 +75,7 @@ int main(int argc, char* argv[])
   // At 117° the lattice folded a short polycube edge, which the quantization's patch untangling unfolds; at 30°
   // about z the default cells left a hex of scaled Jacobian 0.05, below AcceptableScaledJacobian; at 14.55° the
   // skeleton's frames gave a valid polycube of 44 corners that folded on the lattice at every cell size until the
-  // quantization untangled patches. Since session 24's patch layouts (PolycubeUntangling.cxx) the skeleton's frames
+  // quantization untangled patches. With the patch layouts' ε schedule (PatchUntangling.cxx) the skeleton's frames
   // give fertility no valid polycube there (its cube-aligned pose does), and in only one of 90 random poses
   // (Testing/Benchmark/random_poses.py --polycube --seeds 0 90: seed 44, 29 charts and 62 corners, whose first grid's
   // worst hex is 0.188, below the authors' minimum).

@@ -30,7 +30,7 @@ def check_proxy_definition(xml_name):
 
 
 def errors_of(proxy):
-    """Runs the proxy's pipeline and returns the error messages its VTK object emitted (builtin session)."""
+    """Runs the proxy's pipeline and returns the error messages its VTK object emitted (builtin connection)."""
     errors = []
 
     @calldata_type(VTK_STRING)

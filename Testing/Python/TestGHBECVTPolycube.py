@@ -10,6 +10,9 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 import polycubehex
 
 DATA = os.environ.get("POLYCUBEHEX_DATA_DIR", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
+SHARED = os.environ.get("POLYCUBEHEX_SHARED_DATA_DIR",
+                        os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data"))
+ENGINE_MOUNT = os.path.join(SHARED, "mount1_hexgen.obj")
 
 
 class GHBECVTPolycubeFromPython(unittest.TestCase):
@@ -53,6 +56,19 @@ class GHBECVTPolycubeFromPython(unittest.TestCase):
         self.assertEqual(field.GetArray("SearchReach").GetValue(0), 1)  # at the stages' first reach
         self.assertEqual(field.GetArray("SmoothingIterations").GetValue(0), 0)  # on the input itself
         self.assertEqual(field.GetArray("RefinementRounds").GetValue(0), 0)  # its own triangles: its rings are local
+
+    @unittest.skipUnless(os.path.exists(ENGINE_MOUNT), f"no {ENGINE_MOUNT} (the shared real surfaces)")
+    def test_engine_mount_where_every_label_strays(self):
+        # In one of the engine mount's fallback poses the reruns without stray labels (StrayLabels) would
+        # exclude every label, which left the CVT without generators and crashed the filter; the last rerun's
+        # labels are kept instead.
+        from polycubehex import io
+        polycube = polycubehex.vtkGHBECVTPolycube()
+        polycube.SetInputData(io.read_surface(ENGINE_MOUNT))
+        polycube.Update()
+        field = polycube.GetOutput(0).GetFieldData()
+        self.assertEqual(field.GetArray("PolycubeValid").GetValue(0), 1)
+        self.assertEqual(field.GetArray("FlippedTriangles").GetValue(0), 0)
 
     def test_defaults(self):
         f = polycubehex.vtkGHBECVTPolycube()

@@ -1,0 +1,44 @@
+/**
+ * @file HexSmoothing.h
+ * @brief Optimization-based smoothing of a hex mesh that keeps it on the shape (the paper's last step).
+ *
+ * Smoothing sweeps (ALGORITHMS.md §4, as the authors' pipeline): an interior vertex moves to the mean of its
+ * edge neighbours, a boundary vertex inside a polycube face to the mean of its boundary neighbours and then
+ * back onto the input surface (SurfaceProjection.h); a move is kept only if the worst scaled Jacobian of the
+ * hexes around the vertex does not get worse. Boundary vertices on polycube edges and corners at a crease of the
+ * input (a normal turning by more than 30° nearby) stay, so that sharp features stay, unless a hex around them
+ * is inverted. Then optimization of the worst elements: every vertex of a hex below the quality threshold
+ * climbs the gradient (central differences) of a soft minimum of the corner scaled Jacobians around it, with a halving
+ * line search, boundary moves projected, each step kept only if it improves. Then relaxation rounds of the
+ * boundary layers and the bad hexes together (HexUntangling.h), and last a climb of the mean: each vertex up the
+ * sum of the scaled Jacobians around it, the mesh's minimum a floor.
+ *
+ * Preconditions: `map` describes `mesh` (same vertices); the surface points are on `input`.
+ */
+#ifndef PolycubeHex_HexSmoothing_h
+#define PolycubeHex_HexSmoothing_h
+
+#include "Hex/ParametricMapping.h"
+#include "Common/Progress.h"
+
+namespace polycubehex
+{
+
+struct HexSmoothingParameters
+{
+  int SmoothingIterations = 30;
+  int OptimizationIterations = 100;
+  bool ProjectToSurface = true; ///< off: boundary vertices stay where the mapping put them
+  double QualityThreshold = 0.6; ///< hexes below this scaled Jacobian are optimized
+  /// Stop after the untangling when a hex is still inverted, without the relaxation and the mean's climb: for a
+  /// caller that will discard such a mesh (its relaxation can grind for a minute on the folds).
+  bool StopWhenInverted = false;
+};
+
+/// @return the number of vertex moves kept.
+int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, const MeshTopology& topology,
+  const HexSmoothingParameters& parameters, const ProgressCallback& progress = {});
+
+} // namespace polycubehex
+
+#endif

@@ -1,0 +1,112 @@
+#include "Mesh/Curvature.h"
+
+#include <Eigen/Dense>
+
+#include <cmath>
+
+namespace polycubehex
+{
+
+namespace
+{
+Eigen::Vector3d V3(const Vec3& a)
+{
+  return Eigen::Vector3d(a[0], a[1], a[2]);
+}
+Vec3 ToVec3(const Eigen::Vector3d& a)
+{
+  return { a[0], a[1], a[2] };
+}
+} // namespace
+
+std::vector<Vec3> TriangleNormals(const TriangleMesh& mesh)
+{
+  std::vector<Vec3> normals(mesh.NumberOfTriangles());
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    const Triangle& tri = mesh.Triangles[t];
+    const Eigen::Vector3d n =
+      (V3(mesh.Points[tri[1]]) - V3(mesh.Points[tri[0]])).cross(V3(mesh.Points[tri[2]]) - V3(mesh.Points[tri[0]]));
+    normals[t] = ToVec3(n.normalized());
+  }
+  return normals;
+}
+
+std::vector<Vec3> VertexNormals(const TriangleMesh& mesh)
+{
+  // Max's weights (1999, "Weights for computing vertex normals from facet normals"): each corner adds
+  // (a × b) / (|a|² |b|²) for its edges a, b. They are exact when the vertex and its neighbours lie on a sphere,
+  // which is what makes the fitted tensors exact there (see the header).
+  std::vector<Eigen::Vector3d> sum(mesh.NumberOfPoints(), Eigen::Vector3d::Zero());
+  for (const Triangle& tri : mesh.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const Eigen::Vector3d p = V3(mesh.Points[tri[k]]);
+      const Eigen::Vector3d a = V3(mesh.Points[tri[(k + 1) % 3]]) - p;
+      const Eigen::Vector3d b = V3(mesh.Points[tri[(k + 2) % 3]]) - p;
+      sum[tri[k]] += a.cross(b) / (a.squaredNorm() * b.squaredNorm());
+    }
+  }
+  std::vector<Vec3> normals(mesh.NumberOfPoints());
+  for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    normals[v] = ToVec3(sum[v].normalized());
+  }
+  return normals;
+}
+
+TriangleFrame ComputeTriangleFrame(const TriangleMesh& mesh, int t)
+{
+  const Triangle& tri = mesh.Triangles[t];
+  const Eigen::Vector3d p0 = V3(mesh.Points[tri[0]]);
+  const Eigen::Vector3d e01 = V3(mesh.Points[tri[1]]) - p0;
+  const Eigen::Vector3d n = e01.cross(V3(mesh.Points[tri[2]]) - p0).normalized();
+  const Eigen::Vector3d u = e01.normalized();
+  TriangleFrame frame;
+  frame.U = ToVec3(u);
+  frame.N = ToVec3(n);
+  frame.V = ToVec3(n.cross(u));
+  return frame;
+}
+
+PrincipalCurvatures Principal(const Tensor2& s)
+{
+  const double mean = 0.5 * (s.A + s.C);
+  const double radius = std::sqrt(0.25 * (s.A - s.C) * (s.A - s.C) + s.B * s.B);
+  PrincipalCurvatures k;
+  k.K1 = mean + radius;
+  k.K2 = mean - radius;
+  k.Angle = 0.5 * std::atan2(2.0 * s.B, s.A - s.C);
+  return k;
+}
+
+std::vector<Tensor2> SecondFundamentalForms(const TriangleMesh& mesh, const std::vector<Vec3>& vertexNormals)
+{
+  std::vector<Tensor2> forms(mesh.NumberOfTriangles());
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    const Triangle& tri = mesh.Triangles[t];
+    const TriangleFrame frame = ComputeTriangleFrame(mesh, t);
+    const Eigen::Vector3d u = V3(frame.U), v = V3(frame.V);
+    // Unknowns (A, B, C); per edge two equations: A eu + B ev = dnu, B eu + C ev = dnv.
+    Eigen::Matrix<double, 6, 3> system = Eigen::Matrix<double, 6, 3>::Zero();
+    Eigen::Matrix<double, 6, 1> rhs;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = tri[(k + 1) % 3], b = tri[(k + 2) % 3];
+      const Eigen::Vector3d e = V3(mesh.Points[b]) - V3(mesh.Points[a]);
+      const Eigen::Vector3d dn = V3(vertexNormals[b]) - V3(vertexNormals[a]);
+      const double eu = e.dot(u), ev = e.dot(v);
+      system.row(2 * k) << eu, ev, 0.0;
+      system.row(2 * k + 1) << 0.0, eu, ev;
+      rhs(2 * k) = dn.dot(u);
+      rhs(2 * k + 1) = dn.dot(v);
+    }
+    const Eigen::Vector3d x = (system.transpose() * system).ldlt().solve(system.transpose() * rhs);
+    forms[t] = { x[0], x[1], x[2] };
+  }
+  return forms;
+}
+
+} // namespace polycubehex

@@ -1,0 +1,53 @@
+/**
+ * @file LabelSpace.h
+ * @brief The rotation of every triangle into "label space", where gHBECVT labels normals and where the polycube
+ * is axis-aligned (the paper's §3: x'_T = Q_T x_T, with Q_T the local frame of T's skeleton point).
+ *
+ * Plain local frames are not enough for a polycube: (1) the frame's normal-plane axes come from parallel
+ * transport, so on a tube of square section they need not face its flat sides; (2) every branch of a tree
+ * would be straightened onto the same local axis, folding a T onto a line; (3) a chart that wraps around a
+ * cycle of the skeleton can never be a polycube face. Hence, per skeleton chain c (SkeletonGraph.h):
+ *   - the normal-plane axes are turned about the tangent by the angle θ_c that aligns them with the chain's
+ *     triangle normals (the 4-fold symmetric mean: θ = atan2(Σ w sin 4φ, Σ w cos 4φ) / 4, φ the normal's angle
+ *     in the (U, V) plane, w = area · (1 − (n·T)²)²), giving the frame Q̃_s = rows (T, U', V');
+ *   - an orientation P_c from the 24 rotations of the cube: for the root chain the one nearest Q̃_rootᵀ (so that
+ *     label space is close to the world near the root, whatever the pose); for a later chain the one nearest
+ *     L_j Q̃_firstᵀ, where L_j is the label-space rotation at the point j it starts from (so that a branch
+ *     leaving at a right angle gets a perpendicular polycube arm, and a continuing one the same axes);
+ *   - L_s = P_c Q̃_s on chains that are bridges of the graph (they straighten: a bent tube becomes a straight
+ *     box), and L_s = P_c Q̃_first, constant, on chains that lie on cycles (they keep their shape, so that the
+ *     labeling turns by quarter turns around the cycle as a polycube must);
+ *   - a sharp turn of a bridge chain — the tangent turning by more than 45° within two radii of arc length, as
+ *     at the corner of an L, unlike the gentle bend of the paper's parabola — starts a new orientation there,
+ *     snapped like a branch, so that the L keeps its corner instead of being straightened into a bar.
+ * Without a skeleton (HBECVT) label space is the world: L = I.
+ */
+#ifndef PolycubeHex_LabelSpace_h
+#define PolycubeHex_LabelSpace_h
+
+#include "Skeleton/SkeletonFrames.h"
+#include "Skeleton/SkeletonGraph.h"
+#include "Mesh/TriangleMesh.h"
+
+#include <Eigen/Dense>
+
+#include <vector>
+
+namespace polycubehex
+{
+
+/// The rotation among the 24 of the cube (signed permutation matrices of determinant 1) nearest to R.
+Eigen::Matrix3d NearestCubeRotation(const Eigen::Matrix3d& r);
+
+/**
+ * Label-space rotation of every skeleton point (see above).
+ * @param triangleSkeletonPoint skeleton point of each triangle (all valid), used for the alignment angles.
+ * @param radius local radius of each skeleton point (vtkCurveSkeleton's Radius), the scale of a sharp turn.
+ */
+std::vector<Eigen::Matrix3d> SkeletonLabelSpace(const TriangleMesh& mesh,
+  const std::vector<int>& triangleSkeletonPoint, const SkeletonGraph& skeleton, const SkeletonFrames& frames,
+  const std::vector<double>& radius);
+
+} // namespace polycubehex
+
+#endif
