@@ -4,7 +4,7 @@
 // Each time is the best of REPEATS runs (default 3), in seconds of wall time.
 #include "../Cxx/FilterTesting.h"
 #include "BenchmarkMesh.h"
-#include "MeanCurvatureSkeleton.h"
+#include "Skeleton/MeanCurvatureSkeleton.h"
 #include "vtkCurveSkeleton.h"
 
 #include <vtkCellArray.h>

@@ -3,7 +3,7 @@
 #ifndef PolycubeHex_BenchmarkMesh_h
 #define PolycubeHex_BenchmarkMesh_h
 
-#include "TriangleMesh.h"
+#include "Mesh/TriangleMesh.h"
 
 #include <vtkIdList.h>
 #include <vtkNew.h>

@@ -4,12 +4,12 @@
 //   BenchmarkSLOSegmentation [--segments L] [--no-pam] [--scaling MODEL] MODEL...
 #include "../Cxx/FilterTesting.h"
 #include "BenchmarkMesh.h"
-#include "Curvature.h"
-#include "SLOSegmentation.h"
-#include "SecondaryLaplacian.h"
-#include "SegmentConnectivity.h"
-#include "SpectralEmbedding.h"
-#include "SurfaceCheck.h"
+#include "Mesh/Curvature.h"
+#include "Segmentation/SLOSegmentation.h"
+#include "Segmentation/SecondaryLaplacian.h"
+#include "Segmentation/SegmentConnectivity.h"
+#include "Segmentation/SpectralEmbedding.h"
+#include "Mesh/SurfaceCheck.h"
 #include "vtkSLOSegmentation.h"
 
 #include <vtkLoopSubdivisionFilter.h>
