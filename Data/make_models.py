@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Generates the small closed test models of PolycubeHex as .vtp files in this folder.
 
-Run with Debian's interpreter (it has VTK): /usr/bin/python3 Data/make_models.py [OUTPUT_DIR]
+Run with Debian's interpreter (it has VTK): /usr/bin/python3 Data/make_models.py [OUTPUT_DIR [MODEL...]]
+(every model by default).
 
 Every model is a closed, edge- and vertex-manifold, single-component, outward-oriented triangle surface;
 the script checks that before writing. Two constructions:
@@ -265,6 +266,29 @@ def y_tubes():
     return implicit_surface(field, ((-1.2, -0.8, -0.3), (1.2, 1.3, 0.3)), 0.02, 4000)
 
 
+def quadruped():
+    """A body (a capsule of radius 0.3 along x, -0.6..0.6) on four legs along -z, 0.8 long, of radii 0.12, 0.09,
+    0.065 and 0.045: the thinnest about three triangles across."""
+    legs = [((-0.45, -0.16), 0.12), ((-0.45, 0.16), 0.09), ((0.45, -0.16), 0.065), ((0.45, 0.16), 0.045)]
+
+    def field(p):
+        parts = [segment_distance(p, (-0.6, 0, 0), (0.6, 0, 0)) - 0.3]
+        for (x, y), r in legs:
+            parts.append(segment_distance(p, (x, y, -0.1), (x, y, -0.9)) - r)
+        return smooth_min(parts, 0.04)
+    return implicit_surface(field, ((-1.0, -0.4, -1.05), (1.0, 0.4, 0.4)), 0.012, 8000)
+
+
+def eared_sphere():
+    """A sphere of radius 0.5 with two ears: tubes of radius 0.08 rising 0.6 above it, splayed in the xz plane."""
+    def field(p):
+        parts = [np.linalg.norm(p, axis=1) - 0.5]
+        for side in (-1.0, 1.0):
+            parts.append(segment_distance(p, (0.2 * side, 0, 0.3), (0.4 * side, 0, 1.0)) - 0.08)
+        return smooth_min(parts, 0.04)
+    return implicit_surface(field, ((-0.62, -0.62, -0.62), (0.62, 0.62, 1.2)), 0.012, 6000)
+
+
 MODELS = {
     "box": box,
     "rotated_box": rotated_box,
@@ -275,6 +299,8 @@ MODELS = {
     "dumbbell": dumbbell,
     "t_junction": t_junction,
     "y_tubes": y_tubes,
+    "quadruped": quadruped,
+    "eared_sphere": eared_sphere,
 }
 
 
@@ -309,8 +335,9 @@ def check(name, poly):
 def main():
     out_dir = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
     os.makedirs(out_dir, exist_ok=True)
-    for name, make in MODELS.items():
-        poly = make()
+    names = sys.argv[2:] or list(MODELS)
+    for name in names:
+        poly = MODELS[name]()
         tri = vtkTriangleFilter()
         tri.SetInputData(poly)
         tri.Update()

@@ -2,6 +2,7 @@
 
 #include "Polycube/LabelSpace.h"
 #include "Polycube/Polycube.h"
+#include "Polycube/PolycubeArms.h"
 #include "Skeleton/SkeletonFrames.h"
 #include "Skeleton/SkeletonGraph.h"
 #include "vtkCurveSkeleton.h"
@@ -104,13 +105,21 @@ int vtkGHBECVTPolycube::FillInputPortInformation(int port, vtkInformation* info)
 
 namespace
 {
-// Per triangle, the label space of its skeleton point (SkeletonLabelSpace): from the skeleton on input port 1, or
-// from one computed here when nothing is connected. False, with an error reported, when the skeleton is unusable.
-bool LabelSpaceFromSkeleton(vtkGHBECVTPolycube* self, vtkPolyData* input, vtkPolyData* skeletonInput,
-  const polycubehex::CheckedSurface& surface, std::vector<Eigen::Matrix3d>& labelSpace)
+// The curve skeleton the labeling reads, and each triangle's point on it.
+struct SkeletonInput
 {
-  const polycubehex::TriangleMesh& mesh = surface.Mesh;
-  const int nt = mesh.NumberOfTriangles();
+  polycubehex::SkeletonGraph Graph;
+  polycubehex::SkeletonFrames Frames;
+  std::vector<double> Radius;
+  std::vector<int> TrianglePoint;
+};
+
+// The skeleton on input port 1, or one computed here when nothing is connected. False, with an error reported,
+// when the skeleton is unusable.
+bool ReadSkeletonInput(vtkGHBECVTPolycube* self, vtkPolyData* input, vtkPolyData* skeletonInput,
+  const polycubehex::CheckedSurface& surface, SkeletonInput& read)
+{
+  const int nt = surface.Mesh.NumberOfTriangles();
   vtkSmartPointer<vtkPolyData> skeleton = skeletonInput;
   vtkSmartPointer<vtkDataArray> triangleSkeleton = surface.Cells->GetCellData()->GetArray("SkeletonPointId");
   if (!skeleton)
@@ -128,10 +137,7 @@ bool LabelSpaceFromSkeleton(vtkGHBECVTPolycube* self, vtkPolyData* input, vtkPol
       return false;
     }
   }
-  polycubehex::SkeletonGraph graph;
-  polycubehex::SkeletonFrames frames;
-  std::vector<double> radius;
-  const std::string problem = ReadSkeleton(skeleton, graph, frames, radius);
+  const std::string problem = ReadSkeleton(skeleton, read.Graph, read.Frames, read.Radius);
   if (!problem.empty())
   {
     vtkErrorWithObjectMacro(
@@ -145,26 +151,32 @@ bool LabelSpaceFromSkeleton(vtkGHBECVTPolycube* self, vtkPolyData* input, vtkPol
       "output 1 of the same vtkCurveSkeleton to input port 0.");
     return false;
   }
-  std::vector<int> skeletonPoint(nt);
+  read.TrianglePoint.resize(nt);
   for (int t = 0; t < nt; ++t)
   {
-    skeletonPoint[t] = static_cast<int>(triangleSkeleton->GetTuple1(t));
-    if (skeletonPoint[t] < 0 || skeletonPoint[t] >= graph.NumberOfPoints())
+    read.TrianglePoint[t] = static_cast<int>(triangleSkeleton->GetTuple1(t));
+    if (read.TrianglePoint[t] < 0 || read.TrianglePoint[t] >= read.Graph.NumberOfPoints())
     {
       vtkErrorWithObjectMacro(self,
-        "SkeletonPointId " << skeletonPoint[t] << " of triangle " << t
+        "SkeletonPointId " << read.TrianglePoint[t] << " of triangle " << t
                            << " refers to no point of the skeleton on input port 1.");
       return false;
     }
   }
-  const std::vector<Eigen::Matrix3d> pointSpace =
-    polycubehex::SkeletonLabelSpace(mesh, skeletonPoint, graph, frames, radius);
-  labelSpace.resize(nt);
-  for (int t = 0; t < nt; ++t)
-  {
-    labelSpace[t] = pointSpace[skeletonPoint[t]];
-  }
   return true;
+}
+
+// Per triangle, the label space of its skeleton point (SkeletonLabelSpace).
+std::vector<Eigen::Matrix3d> TriangleLabelSpace(const polycubehex::TriangleMesh& mesh, const SkeletonInput& skeleton)
+{
+  const std::vector<Eigen::Matrix3d> pointSpace = polycubehex::SkeletonLabelSpace(
+    mesh, skeleton.TrianglePoint, skeleton.Graph, skeleton.Frames, skeleton.Radius);
+  std::vector<Eigen::Matrix3d> labelSpace(mesh.NumberOfTriangles());
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    labelSpace[t] = pointSpace[skeleton.TrianglePoint[t]];
+  }
+  return labelSpace;
 }
 
 // The pre-segments (cell data SegmentId of vtkSLOSegmentation). False, with an error reported, when absent.
@@ -248,9 +260,14 @@ int vtkGHBECVTPolycube::RequestData(
   const int refinementRounds = polycubehex::RefineCheckedSurface(this, surface, this->MaximumRingArea);
   const polycubehex::TriangleMesh& mesh = surface.Mesh;
   std::vector<Eigen::Matrix3d> labelSpace;
-  if (this->UseCurveSkeleton && !LabelSpaceFromSkeleton(this, input, skeletonInput, surface, labelSpace))
+  SkeletonInput skeleton;
+  if (this->UseCurveSkeleton)
   {
-    return 0;
+    if (!ReadSkeletonInput(this, input, skeletonInput, surface, skeleton))
+    {
+      return 0;
+    }
+    labelSpace = TriangleLabelSpace(mesh, skeleton);
   }
   this->UpdateProgress(0.2);
   std::vector<int> segments;
@@ -283,6 +300,14 @@ int vtkGHBECVTPolycube::RequestData(
 
   polycubehex::BuildSurfaceOutput(input, surface, labeled);
   AddPolycubeArrays(result, usedSkeleton, refinementRounds, labeled);
+  // Branches and arms (PolycubeArms.h) need the skeleton; without it, −1.
+  polycubehex::ArmCount arms{ -1, -1 };
+  if (this->UseCurveSkeleton)
+  {
+    arms = polycubehex::CountArms(mesh, skeleton.TrianglePoint, skeleton.Graph, skeleton.Radius, result.Charts);
+  }
+  polycubehex::AddFieldValue(labeled->GetFieldData(), "NumberOfBranches", arms.Branches);
+  polycubehex::AddFieldValue(labeled->GetFieldData(), "NumberOfArms", arms.Arms);
   polycube->ShallowCopy(labeled);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();

@@ -37,6 +37,7 @@ set(polycube_sources
   Polycube/CubeAlignment.cxx
   Polycube/LabelSpace.cxx
   Polycube/PatchUntangling.cxx
+  Polycube/PolycubeArms.cxx
   Polycube/Polycube.cxx
   Polycube/PolycubeDeformation.cxx
   Polycube/PolycubeLabeling.cxx

@@ -199,6 +199,37 @@ void TestJunctions(const std::string& data)
   Expect(Build(filtertesting::ReadSurface(data + "/y_tubes.vtp"), true), "y_tubes", 10, 16);
 }
 
+void TestArms(const std::string& data)
+{
+  // Protrusions and their arms (PolycubeArms.h). Branches by construction: the T and the Y have a stem and two arms
+  // beside the body's continuation, the eared sphere two ears on a skeleton without a junction, the quadruped four
+  // legs (radii 0.12 down to 0.045) under its body. Each of the T's, the Y's and the sphere's branches has a
+  // polycube arm: the chart at its tip lies on it. Without the skeleton neither is measured (−1).
+  struct Case
+  {
+    const char* Name;
+    int Branches;
+    bool AllArms;
+  };
+  for (const Case& c : { Case{ "t_junction", 2, true }, Case{ "y_tubes", 2, true }, Case{ "eared_sphere", 2, true },
+         Case{ "quadruped", 4, false }, Case{ "parabola", 0, true }, Case{ "torus", 0, true } })
+  {
+    const Polycube p = Build(filtertesting::ReadSurface(data + "/" + c.Name + ".vtp"), true);
+    const int branches = Field(p.Labeled, "NumberOfBranches"), arms = Field(p.Labeled, "NumberOfArms");
+    std::cout << c.Name << ": " << arms << " arms of " << branches << " branches, valid " << p.Valid << "\n";
+    CHECK_EQUAL(p.Valid, 1);
+    CHECK_EQUAL(branches, c.Branches);
+    CHECK(arms >= 0 && arms <= branches);
+    if (c.AllArms)
+    {
+      CHECK_EQUAL(arms, branches);
+    }
+  }
+  const Polycube world = Build(filtertesting::ReadSurface(data + "/t_junction.vtp"), false);
+  CHECK_EQUAL(Field(world.Labeled, "NumberOfBranches"), -1);
+  CHECK_EQUAL(Field(world.Labeled, "NumberOfArms"), -1);
+}
+
 void TestFineMesh(const std::string& data)
 {
   // The Y tubes Loop-subdivided twice (64,000 triangles), in world axes. The stages count in vertex rings, and the
@@ -548,6 +579,7 @@ int main(int argc, char* argv[])
   TestParabola(data);
   TestTorus(data);
   TestJunctions(data);
+  TestArms(data);
   TestLambda();
   TestFineMesh(data);
   TestNoise(data);

@@ -152,7 +152,10 @@ def mesh_command(args):
         reach += f" on the surface smoothed by {polycube['smoothing_iterations']} iterations"
     if polycube["refinement_rounds"] > 0:
         reach += f" on the surface refined to {polycube['triangles']} triangles"
-    print(f"polycube     {polycube['charts']} charts, {polycube['corners']} corners, valid{reach}, "
+    frames = {"skeleton": "skeleton frames", "world": "world axes", "pose": "a pose of its own"}[polycube["frames"]]
+    branches = (f"; {polycube['arms']} of {polycube['branches']} branches are arms" if polycube["branches"] > 0
+                else "")
+    print(f"polycube     {polycube['charts']} charts, {polycube['corners']} corners, valid{reach} ({frames}{branches}), "
           f"{polycube['seconds']:.2f} s")
     print(f"hex mesh     {hexes['cells']} hexes, scaled Jacobian min {hexes['min_scaled_jacobian']:.3f} "
           f"mean {hexes['mean_scaled_jacobian']:.3f}, {hexes['inverted']} inverted, Hausdorff "

@@ -62,6 +62,16 @@ def _run(algorithm, stage, progress, warnings):
     return seconds
 
 
+def _frames(labeled):
+    """Which label space made the polycube: "skeleton" (gHBECVT), "world" (HBECVT) or "pose" (HBECVT in a pose of
+    the surface's own, PolycubeFrame not the identity)."""
+    if _field(labeled, "UsedCurveSkeleton"):
+        return "skeleton"
+    frame = labeled.GetFieldData().GetArray("PolycubeFrame")
+    identity = frame is None or all(frame.GetValue(k) == (1.0 if k in (0, 4, 8) else 0.0) for k in range(9))
+    return "world" if identity else "pose"
+
+
 def _bounding_box_diagonal(data):
     b = data.GetBounds()
     return ((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) ** 0.5
@@ -125,6 +135,9 @@ def mesh_surface(surface, cell_size=0.03, target_cells=0, pillowing=True, segmen
                                   search_reach=int(_field(labeled, "SearchReach")),
                                   smoothing_iterations=int(_field(labeled, "SmoothingIterations")),
                                   refinement_rounds=int(_field(labeled, "RefinementRounds")),
+                                  frames=_frames(labeled),
+                                  branches=int(_field(labeled, "NumberOfBranches")),
+                                  arms=int(_field(labeled, "NumberOfArms")),
                                   triangles=labeled.GetNumberOfCells())
         if not stages["polycube"]["valid"]:
             reasons = labeled.GetFieldData().GetAbstractArray("InvalidReasons")
