@@ -44,8 +44,8 @@
  * `NumberOfCharts`, `NumberOfCorners`, `PolycubeValid`, `FlippedTriangles`, `InvalidReasons`, `Iterations`,
  * `UsedCurveSkeleton`, `PolycubeFrame`, `SearchReach`, `SmoothingIterations`, `RefinementRounds`, `CVTNumberOfCharts`,
  * `CVTNumberOfCorners` (before repair), `Seconds` (labeling, repair, deformation).
- * With the skeleton, field data `NumberOfBranches` counts its protrusions (limbs reaching more than 2 of their radii
- * beyond the body: legs, ears, tails) and `NumberOfArms` those that got a polycube arm of their own, the chart at
+ * With the skeleton, field data `NumberOfBranches` counts its protrusions (limbs longer than 2 of their radii: legs,
+ * ears, tails) and `NumberOfArms` those that got a polycube arm of their own, the chart at
  * the tip lying on the branch (PolycubeArms.h); both are −1 without the skeleton.
  * Output port 1 "Polycube": the same triangles at `PolycubeCoordinates`, with the same cell data.
  *

@@ -9,7 +9,8 @@
 // Loop-subdivided once (27,864 triangles): the same folds span twice the vertex rings, beyond the stages' first
 // reach, and it is valid at twice the reach. Then each model with noise of RMS half an edge length along its
 // normals: all six valid, at least four of them (as measured) only from a smoothed copy — the bust, eight and the
-// rocker arm at 10 λ|μ iterations, fertility at 270. Skipped when the folder is absent.
+// rocker arm at 10 λ|μ iterations, fertility at 270. The skeleton's branches by anatomy: the bunny's two ears,
+// homer's arms, legs and head. Skipped when the folder is absent.
 #include "FilterTesting.h"
 #include "vtkGHBECVTPolycube.h"
 
@@ -93,10 +94,17 @@ int main(int argc, char* argv[])
       // The polycube's axes: the world's, or a pose of the surface's own (PolycubeFrame not the identity).
       vtkDataArray* frame = field->GetArray("PolycubeFrame");
       const bool ownPose = frame->GetTuple1(0) != 1.0 || frame->GetTuple1(4) != 1.0 || frame->GetTuple1(8) != 1.0;
-      std::printf("%s rotated %.0f°: %d charts, %d corners, valid %d, %d flipped, %s, %.1f s%s%s\n", model, pose[0],
-        value("NumberOfCharts"), value("NumberOfCorners"), value("PolycubeValid"), value("FlippedTriangles"),
+      std::printf("%s rotated %.0f°: %d charts, %d corners, %d arms of %d branches, valid %d, %d flipped, %s, %.1f s%s%s\n",
+        model, pose[0], value("NumberOfCharts"), value("NumberOfCorners"), value("NumberOfArms"),
+        value("NumberOfBranches"), value("PolycubeValid"), value("FlippedTriangles"),
         value("UsedCurveSkeleton") ? "skeleton frames" : (ownPose ? "cube-aligned pose" : "world axes"), run.Seconds,
         why.empty() ? "" : ": ", why.c_str());
+      if (std::string(model) == "bunny_igl.obj" && pose[0] == 0.0)
+      {
+        // Its ears; its trunk is the body. (Rotated, CGAL's skeleton differs at rounding level and can keep a
+        // twig of the tail: 3 branches at 117° and 30°.)
+        CHECK_EQUAL(value("NumberOfBranches"), 2);
+      }
       if (value("PolycubeValid") == 1)
       {
         (pose[0] == 0.0 ? valid : rotatedValid) += 1;
@@ -151,6 +159,17 @@ int main(int argc, char* argv[])
     CHECK(smoothed >= 4); // as measured: no pass, pose or reach makes four of them valid as they are
     CHECK(valid == 6);
     CHECK(rotatedValid == 18);
+  }
+  // Homer's branches: two arms, two legs and the head (PolycubeArms.h), whichever label space makes its polycube.
+  if (std::ifstream(shared + "/homer.obj"))
+  {
+    vtkNew<vtkTrivialProducer> homer;
+    homer->SetOutput(filtertesting::ReadSurface(shared + "/homer.obj"));
+    const PolycubeRun run = RunPolycube(homer);
+    std::printf("homer.obj: %d arms of %d branches, valid %d\n", run.Value("NumberOfArms"),
+      run.Value("NumberOfBranches"), run.Value("PolycubeValid"));
+    CHECK_EQUAL(run.Value("NumberOfBranches"), 5);
+    CHECK_EQUAL(run.Value("PolycubeValid"), 1);
   }
   return testharness::Finish("TestGHBECVTPolycubeSharedData");
 }

@@ -34,7 +34,7 @@ SkeletonLimb MakeLimb(const SkeletonGraph& skeleton, const std::vector<double>& 
   }
   limb.Radius = Median(radii);
   limb.Base = radius[points.front()];
-  limb.IsBranch = limb.ArcLength.back() - limb.Base > BranchLengthInRadii * limb.Radius;
+  limb.IsBranch = limb.ArcLength.back() > BranchLengthInRadii * limb.Radius;
   limb.Points = std::move(points);
   return limb;
 }

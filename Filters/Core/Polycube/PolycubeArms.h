@@ -7,12 +7,11 @@
  * the hex mesh can follow it. A limb of the skeleton is the run from an end (degree 1) inward, up to a junction
  * (degree ≥ 3) or to the first point whose radius is more than twice the run's median (the body: an ear on a
  * sphere, whose skeleton has no junction); a run that reaches another end is a whole tube, no limb. A branch is a
- * limb that reaches more than 2 of its radii (the median radius of its points) beyond its base's radius, and is
- * not the body's continuation: at a junction where only limbs meet, the limb of the largest volume (Σ r² ds) is
- * the body (the bunny's trunk beside its ears). A branch is an arm when the chart at
- * its tip (its triangle farthest from the base) lies on the branch, at least 90% of that chart's area on
- * triangles of its points beyond the base's radius: the cap of an arm; an ear squeezed into the head's block
- * has a tip chart that runs on over the head.
+ * limb longer than 2 of its radii (the median radius of its points but the base) and not the body's
+ * continuation: at a junction where only limbs meet, the limb of the largest volume (Σ r² ds) is the body (the
+ * bunny's trunk beside its ears). A branch is an arm when the chart at its tip (its triangle farthest from the
+ * base) lies on the branch, at least 90% of that chart's area on triangles of its points beyond the base's
+ * radius: the cap of an arm. An ear squeezed into the head's block has a tip chart that runs on over the head.
  */
 #ifndef PolycubeHex_PolycubeArms_h
 #define PolycubeHex_PolycubeArms_h
