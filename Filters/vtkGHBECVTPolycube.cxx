@@ -285,6 +285,12 @@ int vtkGHBECVTPolycube::RequestData(
   parameters.MaxRepairIterations = this->MaxRepairIterations;
   parameters.SearchReach = this->SearchReach;
   parameters.SmoothingIterations = this->SmoothingIterations;
+  if (this->UseCurveSkeleton)
+  {
+    // A thin protrusion's faces are small for the whole surface but not for the protrusion (PolycubeArms.h).
+    parameters.ChartAreaFloors = polycubehex::ChartAreaFloors(
+      mesh, skeleton.TrianglePoint, skeleton.Graph, skeleton.Radius, this->MinimumChartArea);
+  }
   polycubehex::PolycubeResult result;
   bool usedSkeleton = false;
   try

@@ -110,7 +110,13 @@ public:
   ///@}
 
   ///@{
-  /** Charts smaller than this fraction of the area are merged away by the repair. Default 0.002. */
+  /**
+   * Charts smaller than this fraction of the area are merged away by the repair. Default 0.002. With the skeleton,
+   * a chart on a protrusion (a leg, an ear: PolycubeArms.h) is merged only below half the protrusion's radius
+   * squared where that is smaller: against the whole surface a thin leg's cap is as small as noise, and merging it
+   * took the leg with it (the quadruped's two thin legs, the bunny's ears: Hausdorff 18.6% and 16.2% of the
+   * diagonal, against 1.5% and 4.1% with the local floor).
+   */
   vtkSetClampMacro(MinimumChartArea, double, 0.0, 1.0);
   vtkGetMacro(MinimumChartArea, double);
   ///@}

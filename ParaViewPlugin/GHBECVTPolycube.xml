@@ -78,7 +78,7 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="MinimumChartArea" command="SetMinimumChartArea" number_of_elements="1" default_values="0.002">
         <DoubleRangeDomain name="range" min="0" max="1"/>
-        <Documentation>Charts smaller than this fraction of the area are merged away by the repair.</Documentation>
+        <Documentation>Charts smaller than this fraction of the area are merged away by the repair. On a protrusion of the skeleton (a leg, an ear) the floor is half its radius squared where that is smaller, so that its cap and sides stay.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaxRepairIterations" command="SetMaxRepairIterations" number_of_elements="1" default_values="10">
         <IntRangeDomain name="range" min="1" max="1000"/>

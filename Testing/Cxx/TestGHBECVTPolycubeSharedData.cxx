@@ -6,8 +6,9 @@
 // shape, not on the coordinates it came in (without them, 11 of 18 random rotations of these models were
 // valid). In the third, 30° about z, fertility is valid neither in the skeleton's frames nor in world axes, and
 // the first four of those poses fail too. Every one of them at the stages' first reach. Last, the bunny
-// Loop-subdivided once (27,864 triangles): the same folds span twice the vertex rings, beyond the stages' first
-// reach, and it is valid at twice the reach. Then each model with noise of RMS half an edge length along its
+// Loop-subdivided once (27,864 triangles): valid at the first reach with both ears as arms (with a global chart
+// floor alone its ears merged into the head, whose folds then spanned twice the vertex rings and needed twice the
+// reach; Filters.TestGHBECVTPolycube keeps a surface that needs it, the Y tubes subdivided twice). Then each model with noise of RMS half an edge length along its
 // normals: all six valid, at least four of them (as measured) only from a smoothed copy — the bust, eight and the
 // rocker arm at 10 λ|μ iterations, fertility at 270. The skeleton's branches by anatomy: the bunny's two ears,
 // homer's arms, legs and head. Skipped when the folder is absent.
@@ -101,9 +102,10 @@ int main(int argc, char* argv[])
         why.empty() ? "" : ": ", why.c_str());
       if (std::string(model) == "bunny_igl.obj" && pose[0] == 0.0)
       {
-        // Its ears; its trunk is the body. (Rotated, CGAL's skeleton differs at rounding level and can keep a
-        // twig of the tail: 3 branches at 117° and 30°.)
+        // Its ears, each a polycube arm; its trunk is the body. (Rotated, CGAL's skeleton differs at rounding level
+        // and can keep a twig of the tail: 3 branches at 117° and 30°.)
         CHECK_EQUAL(value("NumberOfBranches"), 2);
+        CHECK_EQUAL(value("NumberOfArms"), 2);
       }
       if (value("PolycubeValid") == 1)
       {
@@ -124,14 +126,15 @@ int main(int argc, char* argv[])
     subdivision->SetInputData(filtertesting::ReadSurface(shared + "/bunny_igl.obj"));
     subdivision->SetNumberOfSubdivisions(1);
     const PolycubeRun run = RunPolycube(subdivision);
-    std::printf("bunny_igl.obj Loop-subdivided once (%lld triangles): %d charts, %d corners, valid %d, %d flipped, "
-                "reach %d, %.1f s with the skeleton\n",
+    std::printf("bunny_igl.obj Loop-subdivided once (%lld triangles): %d charts, %d corners, %d arms of %d branches, "
+                "valid %d, %d flipped, reach %d, %.1f s with the skeleton\n",
       static_cast<long long>(run.Labeled->GetNumberOfCells()), run.Value("NumberOfCharts"),
-      run.Value("NumberOfCorners"), run.Value("PolycubeValid"), run.Value("FlippedTriangles"),
-      run.Value("SearchReach"), run.Seconds);
+      run.Value("NumberOfCorners"), run.Value("NumberOfArms"), run.Value("NumberOfBranches"),
+      run.Value("PolycubeValid"), run.Value("FlippedTriangles"), run.Value("SearchReach"), run.Seconds);
     CHECK_EQUAL(run.Value("PolycubeValid"), 1);
     CHECK_EQUAL(run.Value("FlippedTriangles"), 0);
-    CHECK_EQUAL(run.Value("SearchReach"), 2);
+    CHECK(run.Value("NumberOfBranches") >= 2); // the ears, and on this finer mesh CGAL keeps a twig of the tail
+    CHECK_EQUAL(run.Value("NumberOfArms"), run.Value("NumberOfBranches"));
   }
   // Noise: each model with its vertices moved along their normals by uniform noise of RMS half an edge length.
   int noisyValid = 0, smoothed = 0;

@@ -57,6 +57,9 @@ struct PolycubeParameters
   /// ≥ 0, the λ|μ smoothing iterations (SurfaceSmoothing.h) of the copy of the surface that the fallback labels
   /// and deforms first; it goes on with more (ConstructPolycubeWithFallback).
   int SmoothingIterations = 0;
+  /// Per triangle, optional: the area below which a chart holding it is tiny for the repair (RepairLabeling's
+  /// chartAreaFloors), for floors that follow the shape's local size (PolycubeArms.h).
+  std::vector<double> ChartAreaFloors;
 };
 
 struct PolycubeResult

@@ -11,6 +11,7 @@ namespace
 {
 constexpr double BranchLengthInRadii = 2.0;
 constexpr double ArmChartShare = 0.9;
+constexpr double BranchFaceFloor = 0.5; // of the branch's radius squared
 
 // The radius above which a run from an end has entered the body: twice the run's median radius so far.
 constexpr double BodyRadiusFactor = 2.0;
@@ -187,6 +188,34 @@ ArmCount CountArms(const TriangleMesh& mesh, const std::vector<int>& triangleSke
     count.Arms += tip >= 0 && chartOnBranch[charts[tip]] >= ArmChartShare * chartArea[charts[tip]] ? 1 : 0;
   }
   return count;
+}
+
+std::vector<double> ChartAreaFloors(const TriangleMesh& mesh, const std::vector<int>& triangleSkeletonPoint,
+  const SkeletonGraph& skeleton, const std::vector<double>& radius, double minimumChartArea)
+{
+  double total = 0.0;
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    total += TriangleArea(mesh, t);
+  }
+  std::vector<double> pointFloor(skeleton.NumberOfPoints(), minimumChartArea * total);
+  for (const SkeletonLimb& limb : SkeletonLimbs(skeleton, radius))
+  {
+    for (size_t i = 0; limb.IsBranch && i < limb.Points.size(); ++i)
+    {
+      if (limb.ArcLength[i] >= limb.Base)
+      {
+        double& floor = pointFloor[limb.Points[i]];
+        floor = std::min(floor, BranchFaceFloor * limb.Radius * limb.Radius);
+      }
+    }
+  }
+  std::vector<double> floors(mesh.NumberOfTriangles());
+  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    floors[t] = pointFloor[triangleSkeletonPoint[t]];
+  }
+  return floors;
 }
 
 } // namespace polycubehex

@@ -51,6 +51,15 @@ struct ArmCount
 ArmCount CountArms(const TriangleMesh& mesh, const std::vector<int>& triangleSkeletonPoint,
   const SkeletonGraph& skeleton, const std::vector<double>& radius, const std::vector<int>& charts);
 
+/**
+ * Per triangle, the area below which the repair takes a chart holding it for noise (RepairLabeling): the global
+ * minimumChartArea × the surface's area, or on a branch (beyond its base) half its radius squared where that is
+ * smaller. A thin protrusion's faces are small against the whole surface — a leg's cap, an ear's rim — and a global
+ * floor merges them away, and the protrusion with them; half r² keeps a branch's cap (about 1.8 r²) and sides.
+ */
+std::vector<double> ChartAreaFloors(const TriangleMesh& mesh, const std::vector<int>& triangleSkeletonPoint,
+  const SkeletonGraph& skeleton, const std::vector<double>& radius, double minimumChartArea);
+
 } // namespace polycubehex
 
 #endif

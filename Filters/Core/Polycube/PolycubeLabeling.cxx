@@ -346,7 +346,7 @@ LabelingCheck CheckLabeling(const TriangleMesh& mesh, const MeshTopology& topolo
 }
 
 int RepairLabeling(const MeshTopology& topology, const WeightedGraph& triangles, double minimumChartArea,
-  int maxPasses, std::vector<int>& labels)
+  int maxPasses, std::vector<int>& labels, const std::vector<double>& chartAreaFloors)
 {
   const int nt = static_cast<int>(labels.size());
   const double total = std::accumulate(triangles.ElementWeights.begin(), triangles.ElementWeights.end(), 0.0);
@@ -402,12 +402,16 @@ int RepairLabeling(const MeshTopology& topology, const WeightedGraph& triangles,
     // The worst chart (tiny, isolated, or the smaller of an opposite pair) takes a neighbour's label.
     std::vector<int> charts;
     const int count = LabelComponents(triangles, labels, charts);
-    std::vector<double> area(count, 0.0);
+    std::vector<double> area(count, 0.0), floor(count, minimumChartArea * total);
     std::vector<int> chartLabel(count);
     for (int t = 0; t < nt; ++t)
     {
       area[charts[t]] += triangles.ElementWeights[t];
       chartLabel[charts[t]] = labels[t];
+      if (!chartAreaFloors.empty())
+      {
+        floor[charts[t]] = std::min(floor[charts[t]], chartAreaFloors[t]);
+      }
     }
     const ChartAdjacency adjacency = AdjacentCharts(triangles, charts, count);
     int worst = -1;
@@ -416,7 +420,7 @@ int RepairLabeling(const MeshTopology& topology, const WeightedGraph& triangles,
       // Large charts are never merged away: merging lowers the neighbour counts of the charts around, and a
       // cascade of merges can swallow the whole surface. A large violator stays and is reported.
       const bool small = area[c] < LargeChartFraction * total;
-      bool bad = area[c] < minimumChartArea * total || (small && adjacency.Count(c) < 4);
+      bool bad = area[c] < floor[c] || (small && adjacency.Count(c) < 4);
       for (int s = adjacency.Offsets[c]; s < adjacency.Offsets[c + 1]; ++s)
       {
         const int other = adjacency.Neighbours[s];

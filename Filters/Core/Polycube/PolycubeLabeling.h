@@ -92,10 +92,13 @@ LabelingCheck CheckLabeling(const TriangleMesh& mesh, const MeshTopology& topolo
  * it is the larger of the two); repeated until nothing changes or `maxPasses`. Charts above 5% of the area are
  * not merged for the last two reasons (a cascade of merges could swallow the surface): they stay and are
  * reported by CheckLabeling.
+ * @param chartAreaFloors per triangle, an absolute area, or empty: a chart is then tiny below the smallest floor of
+ * its triangles instead of minimumChartArea of the total (a thin protrusion's faces are small for its size, not
+ * noise: PolycubeArms.h, ChartAreaFloors).
  * @return the number of passes that changed something.
  */
 int RepairLabeling(const MeshTopology& topology, const WeightedGraph& triangles, double minimumChartArea,
-  int maxPasses, std::vector<int>& labels);
+  int maxPasses, std::vector<int>& labels, const std::vector<double>& chartAreaFloors = {});
 
 } // namespace polycubehex
 

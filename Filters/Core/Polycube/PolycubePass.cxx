@@ -269,7 +269,8 @@ void RelabelFlippedTriangles(const PassInput& in, PassState& state)
   {
     ReportProgress(in.Progress, 0.8 + 0.05 * round / rounds);
     std::vector<int> labels = RelabelRoundLabels(in, state);
-    RepairLabeling(in.Topology, in.Triangles, in.Parameters.MinimumChartArea, 50, labels);
+    RepairLabeling(
+      in.Topology, in.Triangles, in.Parameters.MinimumChartArea, 50, labels, in.Parameters.ChartAreaFloors);
     LabelingCheck check = CheckLabeling(in.Mesh, in.Topology, in.Triangles, labels);
     if (!check.Valid())
     {
@@ -394,7 +395,8 @@ void RelabelFoldRegions(const PassInput& in, PatchLayoutCache& layouts, PassStat
       {
         labels[t] = label;
       }
-      RepairLabeling(in.Topology, in.Triangles, in.Parameters.MinimumChartArea, 50, labels);
+      RepairLabeling(
+        in.Topology, in.Triangles, in.Parameters.MinimumChartArea, 50, labels, in.Parameters.ChartAreaFloors);
       LabelingCheck check = CheckLabeling(in.Mesh, in.Topology, in.Triangles, labels);
       if (!check.Valid())
       {
@@ -465,7 +467,8 @@ PolycubeResult ConstructPolycubeOn(const TriangleMesh& mesh, const SurfaceConnec
   for (int iteration = 1; iteration <= std::max(1, parameters.MaxRepairIterations); ++iteration)
   {
     result.Iterations = iteration;
-    const int changed = RepairLabeling(topology, triangles, parameters.MinimumChartArea, 50, state.Labels);
+    const int changed = RepairLabeling(
+      topology, triangles, parameters.MinimumChartArea, 50, state.Labels, parameters.ChartAreaFloors);
     state.Check = CheckLabeling(mesh, topology, triangles, state.Labels);
     ReportProgress(progress, 0.5 + 0.3 * iteration / std::max(1, parameters.MaxRepairIterations));
     if (state.Check.Valid() || changed == 0)
