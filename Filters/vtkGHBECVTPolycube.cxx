@@ -166,11 +166,11 @@ bool ReadSkeletonInput(vtkGHBECVTPolycube* self, vtkPolyData* input, vtkPolyData
   return true;
 }
 
-// Per triangle, the label space of its skeleton point (SkeletonLabelSpace).
+// Per triangle, the label space of its skeleton point (LabelSpaceOf).
 std::vector<Eigen::Matrix3d> TriangleLabelSpace(const polycubehex::TriangleMesh& mesh, const SkeletonInput& skeleton)
 {
-  const std::vector<Eigen::Matrix3d> pointSpace = polycubehex::SkeletonLabelSpace(
-    mesh, skeleton.TrianglePoint, skeleton.Graph, skeleton.Frames, skeleton.Radius);
+  const std::vector<Eigen::Matrix3d> pointSpace =
+    polycubehex::LabelSpaceOf(mesh, skeleton.TrianglePoint, skeleton.Graph, skeleton.Frames, skeleton.Radius);
   std::vector<Eigen::Matrix3d> labelSpace(mesh.NumberOfTriangles());
   for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
   {

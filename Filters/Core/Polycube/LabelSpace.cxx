@@ -1,6 +1,7 @@
 #include "Polycube/LabelSpace.h"
 
 #include "Mesh/Curvature.h"
+#include "Polycube/PolycubeArms.h"
 
 #include <Eigen/Geometry>
 
@@ -271,6 +272,59 @@ std::vector<Eigen::Matrix3d> SkeletonLabelSpace(const TriangleMesh& mesh,
     LabelChain(chains[c], static_cast<int>(c), skeleton, frames, radius, alignment, labelSpace, done);
   }
   return BlendAtJunctions(skeleton, chains, radius, labelSpace);
+}
+
+std::vector<Eigen::Matrix3d> BodyAndBranchesLabelSpace(const TriangleMesh& mesh,
+  const std::vector<int>& triangleSkeletonPoint, const SkeletonGraph& skeleton, const SkeletonFrames& frames,
+  const std::vector<double>& radius, const Eigen::Matrix3d& body)
+{
+  const int n = skeleton.NumberOfPoints();
+  std::vector<SkeletonLimb> branches = SkeletonLimbs(skeleton, radius);
+  branches.erase(std::remove_if(branches.begin(), branches.end(), [](const SkeletonLimb& l) { return !l.IsBranch; }),
+    branches.end());
+  std::vector<Eigen::Matrix3d> labelSpace(n, body);
+  std::vector<int> owner(n, -1);
+  for (size_t c = 0; c < branches.size(); ++c)
+  {
+    for (size_t i = 1; i < branches[c].Points.size(); ++i)
+    {
+      owner[branches[c].Points[i]] = static_cast<int>(c);
+    }
+  }
+  const ChainAlignment alignment = AlignChains(mesh, triangleSkeletonPoint, frames, branches.size(), owner);
+  for (size_t c = 0; c < branches.size(); ++c)
+  {
+    const SkeletonLimb& branch = branches[c];
+    const std::vector<int>& points = branch.Points;
+    // Where the branch leaves the body: its first point beyond the base's radius.
+    size_t start = 1;
+    while (start + 1 < points.size() && branch.ArcLength[start] < branch.Base)
+    {
+      ++start;
+    }
+    const double angle = alignment.Angle[c];
+    const Eigen::Matrix3d orientation =
+      NearestCubeRotation(body * AlignedFrame(frames, points[start], angle).transpose());
+    const Eigen::Quaterniond from(body);
+    const double blend = 2.0 * branch.Radius;
+    for (size_t i = start; i < points.size(); ++i)
+    {
+      const Eigen::Matrix3d arm = orientation * AlignedFrame(frames, points[i], angle);
+      const double t = blend > 0.0 ? (branch.ArcLength[i] - branch.ArcLength[start]) / blend : 1.0;
+      labelSpace[points[i]] = t >= 1.0 ? arm : from.slerp(t, Eigen::Quaterniond(arm)).toRotationMatrix();
+    }
+  }
+  return labelSpace;
+}
+
+std::vector<Eigen::Matrix3d> LabelSpaceOf(const TriangleMesh& mesh, const std::vector<int>& triangleSkeletonPoint,
+  const SkeletonGraph& skeleton, const SkeletonFrames& frames, const std::vector<double>& radius)
+{
+  const std::vector<SkeletonLimb> limbs = SkeletonLimbs(skeleton, radius);
+  const bool branched = std::any_of(limbs.begin(), limbs.end(), [](const SkeletonLimb& l) { return l.IsBranch; });
+  return branched ? BodyAndBranchesLabelSpace(
+                      mesh, triangleSkeletonPoint, skeleton, frames, radius, Eigen::Matrix3d::Identity())
+                  : SkeletonLabelSpace(mesh, triangleSkeletonPoint, skeleton, frames, radius);
 }
 
 } // namespace polycubehex
