@@ -43,7 +43,8 @@ if(POLYCUBEHEX_BUILD_PARAVIEW_PLUGIN)
   endif()
 else()
   find_package(VTK 9.1 REQUIRED COMPONENTS
-    CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersGeneral FiltersModeling FiltersSources
+    CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersGeneral FiltersGeometry FiltersModeling
+    FiltersSources
     IOXML IOLegacy IOGeometry IOPLY InteractionStyle RenderingCore RenderingOpenGL2 TestingRendering
     Python WrappingPythonCore)
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")

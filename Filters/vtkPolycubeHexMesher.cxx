@@ -6,6 +6,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkDataObject.h>
 #include <vtkDataSetSurfaceFilter.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -45,11 +46,104 @@ void BuildGrid(const polycubehex::HexMesh& mesh, const std::vector<polycubehex::
     grid->InsertNextCell(VTK_HEXAHEDRON, 8, ids);
   }
 }
+
+// The scaled Jacobian of every hex (vtkMeshQuality's HexScaledJacobian), as cell data of both meshes.
+struct Quality
+{
+  double Minimum = 1.0, Mean = 0.0;
+  int Inverted = 0;
+};
+
+Quality AddScaledJacobians(vtkUnstructuredGrid* output, vtkUnstructuredGrid* parametricOutput)
+{
+  vtkNew<vtkMeshQuality> quality;
+  vtkNew<vtkUnstructuredGrid> copy;
+  copy->ShallowCopy(output);
+  quality->SetInputData(copy);
+  quality->SetHexQualityMeasureToScaledJacobian();
+  quality->SaveCellQualityOn();
+  quality->Update();
+  vtkDataArray* values = quality->GetOutput()->GetCellData()->GetArray("Quality");
+  vtkNew<vtkDoubleArray> scaledJacobian;
+  scaledJacobian->SetName("ScaledJacobian");
+  scaledJacobian->SetNumberOfTuples(output->GetNumberOfCells());
+  Quality result;
+  for (vtkIdType c = 0; c < output->GetNumberOfCells(); ++c)
+  {
+    const double q = values->GetTuple1(c);
+    scaledJacobian->SetValue(c, q);
+    result.Minimum = std::min(result.Minimum, q);
+    result.Mean += q / output->GetNumberOfCells();
+    result.Inverted += q <= 0.0 ? 1 : 0;
+  }
+  output->GetCellData()->AddArray(scaledJacobian);
+  output->GetCellData()->SetActiveScalars("ScaledJacobian");
+  parametricOutput->GetCellData()->AddArray(scaledJacobian);
+  return result;
+}
+
+double MeanOf(vtkDataArray* values)
+{
+  double sum = 0.0;
+  for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
+  {
+    sum += values->GetTuple1(i);
+  }
+  return values->GetNumberOfTuples() > 0 ? sum / values->GetNumberOfTuples() : 0.0;
+}
+
+// How closely the hex mesh's boundary follows the input (vtkHausdorffDistancePointSetFilter, point to cell, both
+// ways): the Hausdorff distance, the mean of the two one-sided mean point distances, and on `distances` (the
+// checked input surface) point data SurfaceDistance, each input point's distance to the boundary.
+struct Fidelity
+{
+  double Hausdorff = 0.0, Mean = 0.0;
+};
+
+Fidelity MeasureFidelity(vtkUnstructuredGrid* hexes, vtkPolyData* input, const polycubehex::CheckedSurface& surface,
+  vtkPolyData* distances)
+{
+  vtkNew<vtkUnstructuredGrid> copy;
+  copy->ShallowCopy(hexes);
+  vtkNew<vtkDataSetSurfaceFilter> boundary;
+  boundary->SetInputData(copy);
+  vtkNew<vtkPolyData> inputSurface;
+  inputSurface->ShallowCopy(surface.Cells);
+  vtkNew<vtkHausdorffDistancePointSetFilter> hausdorff;
+  hausdorff->SetInputConnection(0, boundary->GetOutputPort());
+  hausdorff->SetInputData(1, inputSurface);
+  hausdorff->SetTargetDistanceMethodToPointToCell();
+  hausdorff->Update();
+  Fidelity fidelity;
+  fidelity.Hausdorff = hausdorff->GetOutput(0)->GetFieldData()->GetArray("HausdorffDistance")->GetTuple1(0);
+  vtkDataArray* toInput = hausdorff->GetOutput(0)->GetPointData()->GetArray("Distance");
+  vtkDataArray* toBoundary = hausdorff->GetOutput(1)->GetPointData()->GetArray("Distance");
+  fidelity.Mean = 0.5 * (MeanOf(toInput) + MeanOf(toBoundary));
+  polycubehex::BuildSurfaceOutput(input, surface, distances);
+  std::vector<double> perPoint(surface.Mesh.NumberOfPoints());
+  for (size_t v = 0; v < perPoint.size(); ++v)
+  {
+    perPoint[v] = toBoundary->GetTuple1(surface.SourcePoint[v]);
+  }
+  polycubehex::AddArray<vtkDoubleArray>(distances->GetPointData(), "SurfaceDistance", perPoint);
+  distances->GetPointData()->SetActiveScalars("SurfaceDistance");
+  return fidelity;
+}
 } // namespace
 
 vtkPolycubeHexMesher::vtkPolycubeHexMesher()
 {
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
+}
+
+int vtkPolycubeHexMesher::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 2)
+  {
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkPolyData");
+    return 1;
+  }
+  return this->Superclass::FillOutputPortInformation(port, info);
 }
 
 int vtkPolycubeHexMesher::FillInputPortInformation(int, vtkInformation* info)
@@ -64,6 +158,7 @@ int vtkPolycubeHexMesher::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkUnstructuredGrid* parametricOutput = vtkUnstructuredGrid::GetData(outputVector, 1);
+  vtkPolyData* distanceOutput = vtkPolyData::GetData(outputVector, 2);
 
   polycubehex::CheckedSurface surface;
   if (!polycubehex::ExtractCheckedSurface(this, input, surface))
@@ -140,53 +235,23 @@ int vtkPolycubeHexMesher::RequestData(
   polycubehex::AddVectors(output->GetPointData(), "ParametricCoordinates", result.Parametric);
   polycubehex::AddVectors(parametricOutput->GetPointData(), "ParametricCoordinates", result.Parametric);
 
-  vtkNew<vtkMeshQuality> quality;
-  vtkNew<vtkUnstructuredGrid> copy;
-  copy->ShallowCopy(output);
-  quality->SetInputData(copy);
-  quality->SetHexQualityMeasureToScaledJacobian();
-  quality->SaveCellQualityOn();
-  quality->Update();
-  vtkDataArray* values = quality->GetOutput()->GetCellData()->GetArray("Quality");
-  vtkNew<vtkDoubleArray> scaledJacobian;
-  scaledJacobian->SetName("ScaledJacobian");
-  scaledJacobian->SetNumberOfTuples(output->GetNumberOfCells());
-  double minimum = 1.0, mean = 0.0;
-  int inverted = 0;
-  for (vtkIdType c = 0; c < output->GetNumberOfCells(); ++c)
-  {
-    const double q = values->GetTuple1(c);
-    scaledJacobian->SetValue(c, q);
-    minimum = std::min(minimum, q);
-    mean += q / output->GetNumberOfCells();
-    inverted += q <= 0.0 ? 1 : 0;
-  }
-  output->GetCellData()->AddArray(scaledJacobian);
-  output->GetCellData()->SetActiveScalars("ScaledJacobian");
-  parametricOutput->GetCellData()->AddArray(scaledJacobian);
+  const Quality quality = AddScaledJacobians(output, parametricOutput);
   this->UpdateProgress(0.95);
-
-  vtkNew<vtkDataSetSurfaceFilter> boundary;
-  boundary->SetInputData(copy);
-  vtkNew<vtkPolyData> inputSurface;
-  inputSurface->ShallowCopy(surface.Cells);
-  vtkNew<vtkHausdorffDistancePointSetFilter> hausdorff;
-  hausdorff->SetInputConnection(0, boundary->GetOutputPort());
-  hausdorff->SetInputData(1, inputSurface);
-  hausdorff->SetTargetDistanceMethodToPointToCell();
-  hausdorff->Update();
-  const double distance =
-    hausdorff->GetOutput(0)->GetFieldData()->GetArray("HausdorffDistance")->GetTuple1(0);
+  const Fidelity fidelity = MeasureFidelity(output, input, surface, distanceOutput);
   const double diagonal = polycubehex::BoundingBoxDiagonal(mesh.Points);
   const double qualitySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  for (vtkFieldData* field : { output->GetFieldData(), parametricOutput->GetFieldData() })
+  for (vtkFieldData* field :
+    { output->GetFieldData(), parametricOutput->GetFieldData(), distanceOutput->GetFieldData() })
   {
-    polycubehex::AddFieldValues(field, "MinScaledJacobian", { minimum });
-    polycubehex::AddFieldValues(field, "MeanScaledJacobian", { mean });
-    polycubehex::AddFieldValue(field, "NumberOfInvertedCells", inverted);
-    polycubehex::AddFieldValues(field, "HausdorffDistance", { distance });
-    polycubehex::AddFieldValues(field, "RelativeHausdorffDistance", { diagonal > 0.0 ? distance / diagonal : 0.0 });
+    polycubehex::AddFieldValues(field, "MinScaledJacobian", { quality.Minimum });
+    polycubehex::AddFieldValues(field, "MeanScaledJacobian", { quality.Mean });
+    polycubehex::AddFieldValue(field, "NumberOfInvertedCells", quality.Inverted);
+    polycubehex::AddFieldValues(field, "HausdorffDistance", { fidelity.Hausdorff });
+    polycubehex::AddFieldValues(
+      field, "RelativeHausdorffDistance", { diagonal > 0.0 ? fidelity.Hausdorff / diagonal : 0.0 });
+    polycubehex::AddFieldValues(field, "MeanDistance", { fidelity.Mean });
+    polycubehex::AddFieldValues(field, "RelativeMeanDistance", { diagonal > 0.0 ? fidelity.Mean / diagonal : 0.0 });
     polycubehex::AddFieldValues(field, "CellSize", { result.CellSize });
     polycubehex::AddFieldValue(field, "GridAttempts", result.Attempts);
     polycubehex::AddFieldValue(field, "GridCells", result.GridHexes);

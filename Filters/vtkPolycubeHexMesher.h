@@ -23,6 +23,10 @@
  * made, the kept one among them), `GridCells` (before pillowing) and `Seconds` (quantization and grid, mapping,
  * pillowing, smoothing, quality).
  * Output port 1 "Parametric Hex Mesh": the same hexes at `ParametricCoordinates` (polycube coordinates).
+ * Output port 2 "Surface Distance": the input surface (checked) with point data `SurfaceDistance`, each point's
+ * distance to the hex mesh's boundary, to show where the mesh misses the shape. All three carry field data
+ * `MeanDistance` (the mean of the two one-sided mean point distances, boundary to input and input to boundary)
+ * and `RelativeMeanDistance` (over the bounding-box diagonal) beside the Hausdorff distance.
  *
  * Preconditions: the input comes from vtkGHBECVTPolycube unchanged (same triangles as its polycube surface).
  */
@@ -100,6 +104,7 @@ protected:
   ~vtkPolycubeHexMesher() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double CellSize = 0.03;

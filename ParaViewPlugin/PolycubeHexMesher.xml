@@ -9,8 +9,10 @@
         shape (boundary vertices through the polycube triangle holding them, interior by a harmonic map), adds a
         pillow layer along the boundary, and smooths with a scaled-Jacobian guard and an optimization of the
         worst hexes. Output "Hex Mesh": hexahedra only, coloured by ScaledJacobian (vtkMeshQuality), with
-        MinScaledJacobian, MeanScaledJacobian, NumberOfInvertedCells and the HausdorffDistance to the input in
-        field data; output "Parametric Hex Mesh": the same hexes on the polycube.
+        MinScaledJacobian, MeanScaledJacobian, NumberOfInvertedCells, the HausdorffDistance and the MeanDistance
+        to the input in field data; output "Parametric Hex Mesh": the same hexes on the polycube; output "Surface
+        Distance": the input surface coloured by SurfaceDistance, each point's distance to the hex mesh's
+        boundary, which shows where the mesh misses the shape.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -91,6 +93,7 @@
 
       <OutputPort name="Hex Mesh" index="0" id="port0"/>
       <OutputPort name="Parametric Hex Mesh" index="1" id="port1"/>
+      <OutputPort name="Surface Distance" index="2" id="port2"/>
       <Hints>
         <ShowInMenu category="Polycube"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>

@@ -9,7 +9,8 @@ function(polycubehex_filter_test name)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE PolycubeHex::Filters
     VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersExtraction VTK::FiltersGeneral
-    VTK::FiltersModeling VTK::FiltersSources VTK::FiltersVerdict VTK::IOXML VTK::IOGeometry VTK::RenderingCore
+    VTK::FiltersGeometry VTK::FiltersModeling VTK::FiltersSources VTK::FiltersVerdict VTK::IOXML VTK::IOGeometry
+    VTK::RenderingCore
     VTK::RenderingOpenGL2 VTK::InteractionStyle
     VTK::TestingRendering)
   vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)

@@ -7,6 +7,9 @@
 #include "vtkPolycubeHexMesher.h"
 
 #include <vtkCellData.h>
+#include <vtkCellLocator.h>
+#include <vtkDataSetSurfaceFilter.h>
+#include <vtkPolyData.h>
 #include <vtkCellTypes.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -195,6 +198,61 @@ void CheckCADMesh(const char* name, vtkPolyData* input, const Measured& m, doubl
   CHECK_EQUAL(m.FacesUsedMoreThanTwice, 0);
   CHECK_EQUAL(m.BoundaryEdgesNotShared, 0);
   CHECK_EQUAL(m.BoundaryEuler, 2);
+}
+
+void TestSurfaceDistance(const std::string& data)
+{
+  // Output 2: each input point's distance to the hex mesh's boundary, checked against a cell locator on the
+  // boundary; its largest value is the input's side of the Hausdorff distance, so at most HausdorffDistance; the
+  // mean distance lies between 0 and it. The box's mesh reproduces the box: every distance 0.
+  for (const char* name : { "box", "parabola", "torus" })
+  {
+    vtkNew<vtkGHBECVTPolycube> polycube;
+    polycube->SetInputData(filtertesting::ReadSurface(data + "/" + name + ".vtp"));
+    vtkNew<vtkPolycubeHexMesher> mesher;
+    mesher->SetInputConnection(polycube->GetOutputPort(0));
+    mesher->Update();
+    vtkPolyData* distances = vtkPolyData::SafeDownCast(mesher->GetOutputDataObject(2));
+    CHECK(distances != nullptr);
+    vtkDataArray* values = distances->GetPointData()->GetArray("SurfaceDistance");
+    CHECK(values != nullptr && values->GetNumberOfTuples() == polycube->GetOutput(0)->GetNumberOfPoints());
+    vtkFieldData* field = mesher->GetOutput(0)->GetFieldData();
+    const double hausdorff = field->GetArray("HausdorffDistance")->GetTuple1(0);
+    const double mean = field->GetArray("MeanDistance")->GetTuple1(0);
+    const double diagonal = distances->GetLength();
+    vtkNew<vtkDataSetSurfaceFilter> boundary;
+    boundary->SetInputData(mesher->GetOutput(0));
+    boundary->Update();
+    vtkNew<vtkCellLocator> locator;
+    locator->SetDataSet(boundary->GetOutput());
+    locator->BuildLocator();
+    double largest = 0.0, worstDifference = 0.0;
+    for (vtkIdType v = 0; v < distances->GetNumberOfPoints(); ++v)
+    {
+      double point[3], closest[3], squared;
+      vtkIdType cell;
+      int sub;
+      distances->GetPoint(v, point);
+      locator->FindClosestPoint(point, closest, cell, sub, squared);
+      worstDifference = std::max(worstDifference, std::abs(std::sqrt(squared) - values->GetTuple1(v)));
+      largest = std::max(largest, values->GetTuple1(v));
+    }
+    std::cout << name << ": surface distance at most " << largest << ", mean distance " << mean << ", Hausdorff "
+              << hausdorff << "\n";
+    CHECK(worstDifference <= 1e-9 * diagonal);
+    CHECK(largest <= hausdorff + 1e-12 * diagonal);
+    CHECK(mean >= 0.0 && mean <= hausdorff + 1e-12 * diagonal);
+    CHECK(std::abs(field->GetArray("RelativeMeanDistance")->GetTuple1(0) * distances->GetLength() - mean) <=
+      1e-3 * mean + 1e-15);
+    if (std::string(name) == "box")
+    {
+      CHECK(largest <= 1e-9 * diagonal);
+    }
+    else
+    {
+      CHECK(mean > 0.0);
+    }
+  }
 }
 
 void TestCADCylinder()
@@ -413,6 +471,7 @@ int main(int argc, char* argv[])
   TestModel(data, "t_junction", 0, 0.015);
   TestModel(data, "y_tubes", 0, 0.015);
   TestModel(data, "torus", 1, 0.015);
+  TestSurfaceDistance(data);
   TestCADCylinder();
   TestCADCone();
   TestPillowing(data);

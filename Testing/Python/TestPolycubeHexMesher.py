@@ -13,7 +13,7 @@ from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON
 from vtkmodules.vtkFiltersCore import vtkTriangleFilter
 from vtkmodules.vtkFiltersSources import vtkPlaneSource
 from vtkmodules.vtkIOLegacy import vtkUnstructuredGridReader
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLUnstructuredGridReader
 
 import polycubehex
 from polycubehex.io import read_surface, write_polydata
@@ -116,6 +116,29 @@ class Command(unittest.TestCase):
                 cells, points = self.read_back(output)
                 self.assertEqual(cells, report["hex"]["cells"])
                 self.assertGreater(points, cells)  # a hex mesh has about as many points as cells, more with the boundary
+
+    def test_surface_distance(self):
+        # --surface-distance writes the input with each point's distance to the hex boundary; its largest value is
+        # the input's side of the Hausdorff distance, and the report's mean distance lies below that.
+        with tempfile.TemporaryDirectory() as directory:
+            distances = os.path.join(directory, "parabola_distance.vtp")
+            report_path = os.path.join(directory, "parabola.json")
+            result = self.run_command(os.path.join(DATA, "parabola.vtp"), "-o", os.path.join(directory, "p.vtu"),
+                                      "--surface-distance", distances, "--report", report_path)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            with open(report_path, encoding="utf-8") as f:
+                hexes = json.load(f)["hex"]
+            reader = vtkXMLPolyDataReader()
+            reader.SetFileName(distances)
+            reader.Update()
+            values = reader.GetOutput().GetPointData().GetArray("SurfaceDistance")
+            self.assertIsNotNone(values)
+            self.assertEqual(values.GetNumberOfTuples(), reader.GetOutput().GetNumberOfPoints())
+            self.assertLessEqual(values.GetRange()[1], hexes["hausdorff"] * (1 + 1e-12))
+            self.assertGreater(hexes["mean_distance"], 0.0)
+            self.assertLess(hexes["mean_distance"], hexes["hausdorff"])
+            self.assertAlmostEqual(hexes["mean_distance_relative"] * reader.GetOutput().GetLength(),
+                                   hexes["mean_distance"], delta=1e-3 * hexes["mean_distance"])
 
     def read_back(self, path):
         if path.endswith(".mesh"):

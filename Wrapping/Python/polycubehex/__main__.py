@@ -16,6 +16,7 @@ import sys
 import time
 
 from vtkmodules.vtkCommonCore import vtkCommand, vtkLogger, vtkOutputWindow, vtkStringOutputWindow
+from vtkmodules.vtkCommonDataModel import vtkPolyData
 
 import json
 
@@ -125,14 +126,17 @@ def mesh_command(args):
         print(f"polycubehex: {report['error']}", file=sys.stderr)
         _write_report(args.report, report)
         return 2
+    distances = vtkPolyData() if args.surface_distance else None
     grid, report = mesh_surface(surface, cell_size=args.cell_size, target_cells=args.cells,
                                 pillowing=not args.no_pillowing, segmentation=args.segmentation,
-                                progress=_stage_progress(), file_name=args.input)
+                                progress=_stage_progress(), file_name=args.input, surface_distance=distances)
     for warning in report["warnings"]:
         print(f"polycubehex: warning: {warning}", file=sys.stderr)
     if grid is not None:
         try:
             write_mesh(grid, args.output)
+            if distances is not None:
+                write_polydata(distances, args.surface_distance)
         except SurfaceFileError as error:
             report.update(status="failed", error=f"output: {error}")
     if report["status"] != "ok":
@@ -159,8 +163,10 @@ def mesh_command(args):
           f"{polycube['seconds']:.2f} s")
     print(f"hex mesh     {hexes['cells']} hexes, scaled Jacobian min {hexes['min_scaled_jacobian']:.3f} "
           f"mean {hexes['mean_scaled_jacobian']:.3f}, {hexes['inverted']} inverted, Hausdorff "
-          f"{100 * hexes['hausdorff_relative']:.2f}% of the diagonal, {stages['hex']['seconds']:.2f} s")
-    print(f"wrote        {args.output}" + (f", {args.report}" if args.report else "") +
+          f"{100 * hexes['hausdorff_relative']:.2f}% of the diagonal (mean distance "
+          f"{100 * hexes['mean_distance_relative']:.2f}%), {stages['hex']['seconds']:.2f} s")
+    print(f"wrote        {args.output}" + (f", {args.surface_distance}" if args.surface_distance else "") +
+          (f", {args.report}" if args.report else "") +
           f" ({report['total_seconds']:.2f} s in all)")
     return 0
 
@@ -183,6 +189,9 @@ def main(argv=None):
     parser.add_argument("input", help="closed triangle surface (.obj .off .stl .ply .vtp .vtk)")
     parser.add_argument("-o", "--output", required=True, help="hex mesh to write (.vtu, .vtk or .mesh)")
     parser.add_argument("--report", help="JSON report to write")
+    parser.add_argument("--surface-distance", metavar="SURFACE",
+                        help="also write the input surface (.vtp or .vtk) with point data SurfaceDistance, each "
+                             "point's distance to the hex mesh's boundary")
     parser.add_argument("--cell-size", type=float, default=0.03,
                         help="grid cell edge relative to the polycube's bounding-box diagonal (default 0.03)")
     parser.add_argument("--cells", type=int, default=0, help="about this many grid cells instead of --cell-size")

@@ -78,13 +78,15 @@ def _bounding_box_diagonal(data):
 
 
 def mesh_surface(surface, cell_size=0.03, target_cells=0, pillowing=True, segmentation="auto", number_of_segments=8,
-                 progress=None, file_name=None, max_ring_area=0.1):
+                 progress=None, file_name=None, max_ring_area=0.1, surface_distance=None):
     """Hex-meshes a closed triangle surface (vtkPolyData).
 
     cell_size: grid cell edge relative to the polycube's bounding-box diagonal (ignored when target_cells > 0).
     max_ring_area: vtkGHBECVTPolycube's MaximumRingArea (a CAD tessellation is refined above it; 1: never).
     segmentation: "auto" (SLO pre-segmentation only when the polycube without it is not valid), "always" or
-    "never". progress: called as progress(stage, fraction). Returns (vtkUnstructuredGrid or None, report).
+    "never". progress: called as progress(stage, fraction). surface_distance: a vtkPolyData that, on success, gets
+    the checked input surface with point data SurfaceDistance (each point's distance to the hex mesh's boundary).
+    Returns (vtkUnstructuredGrid or None, report).
     """
     started = time.perf_counter()
     report = {
@@ -161,7 +163,11 @@ def mesh_surface(surface, cell_size=0.03, target_cells=0, pillowing=True, segmen
             "inverted": int(_field(grid, "NumberOfInvertedCells")),
             "hausdorff": _field(grid, "HausdorffDistance"),
             "hausdorff_relative": _field(grid, "RelativeHausdorffDistance"),
+            "mean_distance": _field(grid, "MeanDistance"),
+            "mean_distance_relative": _field(grid, "RelativeMeanDistance"),
         }
+        if surface_distance is not None:
+            surface_distance.DeepCopy(mesher.GetOutputDataObject(2))
         report["status"] = "ok"
     except StageError as error:
         report["error"] = str(error)
