@@ -124,6 +124,19 @@ def l_block():
     return polydata(*voxel_surface([(0, 0, 0), (1, 0, 0), (2, 0, 0), (0, 1, 0), (0, 2, 0)], 5))
 
 
+def cad_block():
+    """A CAD-like block (fandisk-like): 4 x 3 x 2 voxels with a 2 x 1 hole through it along z, its top face slanted
+    (z scaled by 1 + 0.0375 x: the top rises from 2 to 2.3 along x, every face stays planar) and chamfered along its
+    front edge (beyond y = 2.5 the top falls by 0.7 of the distance: a crease of 35 degrees inside the top, which
+    no polycube edge follows), 4 quads a voxel face."""
+    voxels = [(i, j, k) for i in range(4) for j in range(3) for k in range(2) if not (j == 1 and i in (1, 2))]
+    points, triangles = voxel_surface(voxels, 4)
+    top = 2.0 * (1.0 + 0.0375 * points[:, 0])
+    points[:, 2] *= 1.0 + 0.0375 * points[:, 0]
+    points[:, 2] -= 0.7 * np.maximum(0.0, points[:, 1] - 2.5) * points[:, 2] / top
+    return polydata(points, triangles)
+
+
 def parabola():
     """A tube of square section (0.4 x 0.4) swept along the parabola y = 0.5 x^2, x in [-2.5, 2.5]
     (the U of the paper's Fig. 2; the ends turn by 68 degrees): a straight 40 x 1 x 1 voxel bar bent by mapping
@@ -300,6 +313,7 @@ MODELS = {
     "t_junction": t_junction,
     "y_tubes": y_tubes,
     "quadruped": quadruped,
+    "cad_block": cad_block,
     "eared_sphere": eared_sphere,
 }
 

@@ -1,10 +1,14 @@
 #include "vtkPolycubeHexMesher.h"
 
 #include "Hex/HexMesher.h"
+#include "Mesh/Curvature.h"
 #include "vtkPolycubeHexSurface.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkCellLocator.h>
+#include <vtkIdList.h>
+#include <vtkMath.h>
 #include <vtkDataArray.h>
 #include <vtkDataObject.h>
 #include <vtkDataSetSurfaceFilter.h>
@@ -98,7 +102,64 @@ double MeanOf(vtkDataArray* values)
 struct Fidelity
 {
   double Hausdorff = 0.0, Mean = 0.0;
+  double Crease = 0.0; ///< CreaseDeviation (below)
 };
+
+// The input's creases — edges whose two triangles' normals turn by more than CreaseAngle — should lie on hex edges:
+// the largest distance from a crease edge's ends and midpoint to the nearest edge of the hex mesh's boundary (0
+// without creases).
+constexpr double CreaseAngle = 30.0;
+
+double CreaseDeviation(const polycubehex::TriangleMesh& input, const polycubehex::MeshTopology& topology,
+  vtkPolyData* boundary)
+{
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < boundary->GetNumberOfCells(); ++c)
+  {
+    boundary->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      const vtkIdType edge[2] = { ids->GetId(k), ids->GetId((k + 1) % ids->GetNumberOfIds()) };
+      lines->InsertNextCell(2, edge);
+    }
+  }
+  vtkNew<vtkPolyData> edges;
+  edges->SetPoints(boundary->GetPoints());
+  edges->SetLines(lines);
+  vtkNew<vtkCellLocator> locator;
+  locator->SetDataSet(edges);
+  locator->BuildLocator();
+  const std::vector<polycubehex::Vec3> normals = polycubehex::TriangleNormals(input);
+  const double creaseCosine = std::cos(CreaseAngle * vtkMath::Pi() / 180.0);
+  const polycubehex::CompressedRows& edgeTriangles = topology.GetEdgeTriangles();
+  double deviation = 0.0;
+  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  {
+    if (edgeTriangles.RowSize(e) != 2)
+    {
+      continue;
+    }
+    const polycubehex::Vec3& n1 = normals[edgeTriangles.RowBegin(e)[0]];
+    const polycubehex::Vec3& n2 = normals[edgeTriangles.RowBegin(e)[1]];
+    if (n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2] >= creaseCosine)
+    {
+      continue;
+    }
+    const polycubehex::Vec3& a = input.Points[topology.GetEdgeVertices()[e][0]];
+    const polycubehex::Vec3& b = input.Points[topology.GetEdgeVertices()[e][1]];
+    for (double t : { 0.0, 0.5, 1.0 })
+    {
+      double point[3] = { a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]) };
+      double closest[3], squared;
+      vtkIdType cell;
+      int sub;
+      locator->FindClosestPoint(point, closest, cell, sub, squared);
+      deviation = std::max(deviation, std::sqrt(squared));
+    }
+  }
+  return deviation;
+}
 
 Fidelity MeasureFidelity(vtkUnstructuredGrid* hexes, vtkPolyData* input, const polycubehex::CheckedSurface& surface,
   vtkPolyData* distances)
@@ -119,6 +180,7 @@ Fidelity MeasureFidelity(vtkUnstructuredGrid* hexes, vtkPolyData* input, const p
   vtkDataArray* toInput = hausdorff->GetOutput(0)->GetPointData()->GetArray("Distance");
   vtkDataArray* toBoundary = hausdorff->GetOutput(1)->GetPointData()->GetArray("Distance");
   fidelity.Mean = 0.5 * (MeanOf(toInput) + MeanOf(toBoundary));
+  fidelity.Crease = CreaseDeviation(surface.Mesh, *surface.Topology, boundary->GetOutput());
   polycubehex::BuildSurfaceOutput(input, surface, distances);
   std::vector<double> perPoint(surface.Mesh.NumberOfPoints());
   for (size_t v = 0; v < perPoint.size(); ++v)
@@ -252,6 +314,9 @@ int vtkPolycubeHexMesher::RequestData(
       field, "RelativeHausdorffDistance", { diagonal > 0.0 ? fidelity.Hausdorff / diagonal : 0.0 });
     polycubehex::AddFieldValues(field, "MeanDistance", { fidelity.Mean });
     polycubehex::AddFieldValues(field, "RelativeMeanDistance", { diagonal > 0.0 ? fidelity.Mean / diagonal : 0.0 });
+    polycubehex::AddFieldValues(field, "CreaseDeviation", { fidelity.Crease });
+    polycubehex::AddFieldValues(
+      field, "RelativeCreaseDeviation", { diagonal > 0.0 ? fidelity.Crease / diagonal : 0.0 });
     polycubehex::AddFieldValues(field, "CellSize", { result.CellSize });
     polycubehex::AddFieldValue(field, "GridAttempts", result.Attempts);
     polycubehex::AddFieldValue(field, "GridCells", result.GridHexes);

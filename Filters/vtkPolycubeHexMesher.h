@@ -26,7 +26,10 @@
  * Output port 2 "Surface Distance": the input surface (checked) with point data `SurfaceDistance`, each point's
  * distance to the hex mesh's boundary, to show where the mesh misses the shape. All three carry field data
  * `MeanDistance` (the mean of the two one-sided mean point distances, boundary to input and input to boundary)
- * and `RelativeMeanDistance` (over the bounding-box diagonal) beside the Hausdorff distance.
+ * and `RelativeMeanDistance` (over the bounding-box diagonal) beside the Hausdorff distance, and `CreaseDeviation`
+ * and `RelativeCreaseDeviation`: the largest distance from the ends and midpoints of the input's crease edges (the
+ * normals of their two triangles turn by more than 30°) to the nearest edge of the hex mesh's boundary, 0 when every
+ * crease lies on hex edges (a box, the L-block) or there is none.
  *
  * Preconditions: the input comes from vtkGHBECVTPolycube unchanged (same triangles as its polycube surface).
  */

@@ -8,6 +8,9 @@
 
 #include <vtkCellData.h>
 #include <vtkCellLocator.h>
+#include <vtkFeatureEdges.h>
+#include <vtkIdList.h>
+#include <vtkLine.h>
 #include <vtkDataSetSurfaceFilter.h>
 #include <vtkPolyData.h>
 #include <vtkCellTypes.h>
@@ -198,6 +201,78 @@ void CheckCADMesh(const char* name, vtkPolyData* input, const Measured& m, doubl
   CHECK_EQUAL(m.FacesUsedMoreThanTwice, 0);
   CHECK_EQUAL(m.BoundaryEdgesNotShared, 0);
   CHECK_EQUAL(m.BoundaryEuler, 2);
+}
+
+// The largest distance from the ends and midpoints of the input's feature edges (vtkFeatureEdges at 30°) to the
+// hex mesh's boundary edges, by brute force: what the mesher's CreaseDeviation measures.
+double BruteForceCreaseDeviation(vtkPolyData* input, vtkUnstructuredGrid* mesh)
+{
+  vtkNew<vtkFeatureEdges> features;
+  features->SetInputData(input);
+  features->BoundaryEdgesOff();
+  features->NonManifoldEdgesOff();
+  features->ManifoldEdgesOff();
+  features->FeatureEdgesOn();
+  features->SetFeatureAngle(30.0);
+  features->Update();
+  vtkNew<vtkDataSetSurfaceFilter> boundary;
+  boundary->SetInputData(mesh);
+  boundary->Update();
+  vtkPolyData* quads = boundary->GetOutput();
+  vtkPolyData* creases = features->GetOutput();
+  double deviation = 0.0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType e = 0; e < creases->GetNumberOfCells(); ++e)
+  {
+    creases->GetCellPoints(e, ids);
+    double a[3], b[3];
+    creases->GetPoint(ids->GetId(0), a);
+    creases->GetPoint(ids->GetId(1), b);
+    for (double t : { 0.0, 0.5, 1.0 })
+    {
+      const double p[3] = { a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]) };
+      double nearest = VTK_DOUBLE_MAX;
+      vtkNew<vtkIdList> quad;
+      for (vtkIdType c = 0; c < quads->GetNumberOfCells(); ++c)
+      {
+        quads->GetCellPoints(c, quad);
+        for (vtkIdType k = 0; k < quad->GetNumberOfIds(); ++k)
+        {
+          double u[3], v[3], closest[3], parameter;
+          quads->GetPoint(quad->GetId(k), u);
+          quads->GetPoint(quad->GetId((k + 1) % quad->GetNumberOfIds()), v);
+          nearest = std::min(nearest, std::sqrt(vtkLine::DistanceToLine(p, u, v, parameter, closest)));
+        }
+      }
+      deviation = std::max(deviation, nearest);
+    }
+  }
+  return deviation;
+}
+
+void TestCreaseDeviation(const std::string& data)
+{
+  // Creases (dihedral angle above 30°) should lie on hex edges. The box's and the L-block's creases are polycube
+  // edges, and lie on hex edges (deviation 0); the CAD block's chamfer is a crease inside a polycube face, which
+  // the mesh does not follow: its deviation is what a brute-force measure finds, above 0.
+  for (const char* name : { "box", "l_block", "cad_block" })
+  {
+    auto input = filtertesting::ReadSurface(data + "/" + name + ".vtp");
+    vtkSmartPointer<vtkUnstructuredGrid> mesh = HexMesh(input, [](vtkPolycubeHexMesher*) {});
+    const double deviation = Field(mesh, "CreaseDeviation");
+    const double diagonal = input->GetLength();
+    std::cout << name << ": crease deviation " << deviation / diagonal << " of the diagonal\n";
+    CHECK_NEAR(deviation, BruteForceCreaseDeviation(input, mesh), 1e-9 * diagonal);
+    CHECK_NEAR(Field(mesh, "RelativeCreaseDeviation") * diagonal, deviation, 1e-9 * diagonal);
+    if (std::string(name) == "cad_block")
+    {
+      CHECK(deviation > 1e-3 * diagonal);
+    }
+    else
+    {
+      CHECK(deviation <= 1e-9 * diagonal);
+    }
+  }
 }
 
 void TestSurfaceDistance(const std::string& data)
@@ -471,7 +546,9 @@ int main(int argc, char* argv[])
   TestModel(data, "t_junction", 0, 0.015);
   TestModel(data, "y_tubes", 0, 0.015);
   TestModel(data, "torus", 1, 0.015);
+  TestModel(data, "cad_block", 1, 0.03);
   TestSurfaceDistance(data);
+  TestCreaseDeviation(data);
   TestCADCylinder();
   TestCADCone();
   TestPillowing(data);

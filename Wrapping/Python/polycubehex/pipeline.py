@@ -165,6 +165,8 @@ def mesh_surface(surface, cell_size=0.03, target_cells=0, pillowing=True, segmen
             "hausdorff_relative": _field(grid, "RelativeHausdorffDistance"),
             "mean_distance": _field(grid, "MeanDistance"),
             "mean_distance_relative": _field(grid, "RelativeMeanDistance"),
+            "crease_deviation": _field(grid, "CreaseDeviation"),
+            "crease_deviation_relative": _field(grid, "RelativeCreaseDeviation"),
         }
         if surface_distance is not None:
             surface_distance.DeepCopy(mesher.GetOutputDataObject(2))
