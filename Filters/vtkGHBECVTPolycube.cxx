@@ -166,11 +166,14 @@ bool ReadSkeletonInput(vtkGHBECVTPolycube* self, vtkPolyData* input, vtkPolyData
   return true;
 }
 
-// Per triangle, the label space of its skeleton point (LabelSpaceOf).
-std::vector<Eigen::Matrix3d> TriangleLabelSpace(const polycubehex::TriangleMesh& mesh, const SkeletonInput& skeleton)
+// Per triangle, the label space of its skeleton point: LabelSpaceOf's body and branches, or the plain frames of
+// SkeletonLabelSpace.
+std::vector<Eigen::Matrix3d> TriangleLabelSpace(
+  const polycubehex::TriangleMesh& mesh, const SkeletonInput& skeleton, bool bodyAndBranches)
 {
-  const std::vector<Eigen::Matrix3d> pointSpace =
-    polycubehex::LabelSpaceOf(mesh, skeleton.TrianglePoint, skeleton.Graph, skeleton.Frames, skeleton.Radius);
+  const std::vector<Eigen::Matrix3d> pointSpace = bodyAndBranches
+    ? polycubehex::LabelSpaceOf(mesh, skeleton.TrianglePoint, skeleton.Graph, skeleton.Frames, skeleton.Radius)
+    : polycubehex::SkeletonLabelSpace(mesh, skeleton.TrianglePoint, skeleton.Graph, skeleton.Frames, skeleton.Radius);
   std::vector<Eigen::Matrix3d> labelSpace(mesh.NumberOfTriangles());
   for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
   {
@@ -259,7 +262,7 @@ int vtkGHBECVTPolycube::RequestData(
   }
   const int refinementRounds = polycubehex::RefineCheckedSurface(this, surface, this->MaximumRingArea);
   const polycubehex::TriangleMesh& mesh = surface.Mesh;
-  std::vector<Eigen::Matrix3d> labelSpace;
+  std::vector<Eigen::Matrix3d> labelSpace, plainFrames;
   SkeletonInput skeleton;
   if (this->UseCurveSkeleton)
   {
@@ -267,7 +270,12 @@ int vtkGHBECVTPolycube::RequestData(
     {
       return 0;
     }
-    labelSpace = TriangleLabelSpace(mesh, skeleton);
+    labelSpace = TriangleLabelSpace(mesh, skeleton, true);
+    plainFrames = TriangleLabelSpace(mesh, skeleton, false);
+    if (plainFrames == labelSpace)
+    {
+      plainFrames.clear(); // no branches: the same label space
+    }
   }
   this->UpdateProgress(0.2);
   std::vector<int> segments;
@@ -285,6 +293,9 @@ int vtkGHBECVTPolycube::RequestData(
   parameters.MaxRepairIterations = this->MaxRepairIterations;
   parameters.SearchReach = this->SearchReach;
   parameters.SmoothingIterations = this->SmoothingIterations;
+  // With branches the skeleton's plain frames are tried too, when the body and branches and world axes both fail
+  // (cheburashka in random poses: valid in 7 of 9 with the plain frames, 3 of 9 without them).
+  parameters.AlternativeLabelSpace = plainFrames;
   if (this->UseCurveSkeleton)
   {
     // A thin protrusion's faces are small for the whole surface but not for the protrusion (PolycubeArms.h).

@@ -5,7 +5,8 @@
  * vtkGHBECVTPolycube labels every triangle with one of the six directions +X, −X, +Y, −Y, +Z, −Z by the CVT of
  * the paper's Eq. (3) on triangle normals, each rotated into the local frame of its curve-skeleton point
  * (gHBECVT; without the skeleton, world normals: HBECVT; a skeleton with branches — legs, ears, tails — labels the
- * body in world axes and each branch in its own straightened frames: LabelSpace.h), with a boundary-enhanced term
+ * body in world axes and each branch in its own straightened frames, the plain frames kept as a fallback:
+ * LabelSpace.h), with a boundary-enhanced term
  * over ω-ring triangle neighbourhoods. The labeling is then repaired automatically into a valid polycube labeling (no chart beside
  * its opposite, at least 4 neighbours per chart, valid corners, no tiny charts or spikes) and checked by
  * deforming the surface into the polycube, every chart onto an axis-aligned plane, until no triangle flips.

@@ -65,7 +65,10 @@ std::vector<Eigen::Matrix3d> BodyAndBranchesLabelSpace(const TriangleMesh& mesh,
  * every shared model with branches folded there (the bunny 367 triangles, homer 1532, cheburashka 690), and only
  * the world-axes fallback gave a polycube, which flattened the limbs. With the body in world axes and the limbs
  * straightened the bunny is valid in the skeleton's frames, both ears arms (Hausdorff 2.4% of the diagonal against
- * 4.1%), the dumbbell's worst hex 0.161 against 0.086 (and 6.5 s against 55 s).
+ * 4.1%), the dumbbell's worst hex 0.161 against 0.086 (and 6.5 s against 55 s). Not everywhere: cheburashka in 9
+ * random poses was valid in 3 with it against 7 with the plain frames, so the filter tries those too when the body
+ * and branches and world axes both fail (PolycubeParameters::AlternativeLabelSpace): 7 of 9 again, and homer 7
+ * against 6.
  */
 std::vector<Eigen::Matrix3d> LabelSpaceOf(const TriangleMesh& mesh, const std::vector<int>& triangleSkeletonPoint,
   const SkeletonGraph& skeleton, const SkeletonFrames& frames, const std::vector<double>& radius);

@@ -149,6 +149,16 @@ PolycubeResult FirstPasses(const TriangleMesh& mesh, const SurfaceConnectivity& 
     usedLabelSpace = false;
     return std::move(passes.second);
   }
+  if (!passes.first.Valid && !parameters.AlternativeLabelSpace.empty())
+  {
+    PolycubeResult alternative =
+      ConstructPolycubeOn(mesh, connectivity, parameters.AlternativeLabelSpace, segments, parameters, {});
+    outcome.Add(alternative);
+    if (alternative.Valid)
+    {
+      return alternative;
+    }
+  }
   return std::move(passes.first);
 }
 

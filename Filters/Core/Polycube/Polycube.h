@@ -60,6 +60,10 @@ struct PolycubeParameters
   /// Per triangle, optional: the area below which a chart holding it is tiny for the repair (RepairLabeling's
   /// chartAreaFloors), for floors that follow the shape's local size (PolycubeArms.h).
   std::vector<double> ChartAreaFloors;
+  /// Per triangle, optional: a second label space that the first passes try, after the given one and world axes
+  /// both failed (ConstructPolycubeWithFallback; for the skeleton's plain frames beside LabelSpaceOf's body and
+  /// branches).
+  std::vector<Eigen::Matrix3d> AlternativeLabelSpace;
 };
 
 struct PolycubeResult
