@@ -58,9 +58,9 @@ std::vector<int> RunFromEnd(const CompressedRows& adjacency, const std::vector<i
     {
       break;
     }
-    if (degree[next] == 1)
+    if (degree[next] == 1 || run.size() > degree.size())
     {
-      return {};
+      return {}; // another end; or a skeleton of repeated edges, walked back and forth
     }
     radii.push_back(radius[next]);
     previous = current;
