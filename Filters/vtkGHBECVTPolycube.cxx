@@ -112,6 +112,7 @@ struct SkeletonInput
   polycubehex::SkeletonFrames Frames;
   std::vector<double> Radius;
   std::vector<int> TrianglePoint;
+  std::vector<polycubehex::SkeletonLimb> Limbs; ///< SkeletonLimbs: its protrusions among them
 };
 
 // The skeleton on input port 1, or one computed here when nothing is connected. False, with an error reported,
@@ -163,21 +164,18 @@ bool ReadSkeletonInput(vtkGHBECVTPolycube* self, vtkPolyData* input, vtkPolyData
       return false;
     }
   }
+  read.Limbs = polycubehex::SkeletonLimbs(read.Graph, read.Radius);
   return true;
 }
 
-// Per triangle, the label space of its skeleton point: LabelSpaceOf's body and branches, or the plain frames of
-// SkeletonLabelSpace.
+// Per triangle, the label space of its skeleton point (empty for an empty `pointSpace`).
 std::vector<Eigen::Matrix3d> TriangleLabelSpace(
-  const polycubehex::TriangleMesh& mesh, const SkeletonInput& skeleton, bool bodyAndBranches)
+  const SkeletonInput& skeleton, const std::vector<Eigen::Matrix3d>& pointSpace)
 {
-  const std::vector<Eigen::Matrix3d> pointSpace = bodyAndBranches
-    ? polycubehex::LabelSpaceOf(mesh, skeleton.TrianglePoint, skeleton.Graph, skeleton.Frames, skeleton.Radius)
-    : polycubehex::SkeletonLabelSpace(mesh, skeleton.TrianglePoint, skeleton.Graph, skeleton.Frames, skeleton.Radius);
-  std::vector<Eigen::Matrix3d> labelSpace(mesh.NumberOfTriangles());
-  for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
+  std::vector<Eigen::Matrix3d> labelSpace;
+  for (size_t t = 0; !pointSpace.empty() && t < skeleton.TrianglePoint.size(); ++t)
   {
-    labelSpace[t] = pointSpace[skeleton.TrianglePoint[t]];
+    labelSpace.push_back(pointSpace[skeleton.TrianglePoint[t]]);
   }
   return labelSpace;
 }
@@ -203,7 +201,7 @@ bool ReadSegments(vtkGHBECVTPolycube* self, const polycubehex::CheckedSurface& s
 
 // Output 0's arrays: the labels and charts, the polycube coordinates, and the figures in field data.
 void AddPolycubeArrays(const polycubehex::PolycubeResult& result, bool usedSkeleton, int refinementRounds,
-  vtkPolyData* labeled)
+  const polycubehex::ArmCount& arms, vtkPolyData* labeled)
 {
   polycubehex::AddArray<vtkIntArray>(labeled->GetCellData(), "PolycubeLabel", result.Labels);
   polycubehex::AddArray<vtkIntArray>(labeled->GetCellData(), "ChartId", result.Charts);
@@ -231,6 +229,8 @@ void AddPolycubeArrays(const polycubehex::PolycubeResult& result, bool usedSkele
   polycubehex::AddFieldValues(field, "PolycubeFrame", frame);
   polycubehex::AddFieldValue(field, "CVTNumberOfCharts", result.CVTCharts);
   polycubehex::AddFieldValue(field, "CVTNumberOfCorners", result.CVTCorners);
+  polycubehex::AddFieldValue(field, "NumberOfBranches", arms.Branches);
+  polycubehex::AddFieldValue(field, "NumberOfArms", arms.Arms);
   vtkNew<vtkDoubleArray> seconds;
   seconds->SetName("Seconds"); // labeling, repair, deformation
   seconds->InsertNextValue(result.LabelingSeconds);
@@ -270,12 +270,10 @@ int vtkGHBECVTPolycube::RequestData(
     {
       return 0;
     }
-    labelSpace = TriangleLabelSpace(mesh, skeleton, true);
-    plainFrames = TriangleLabelSpace(mesh, skeleton, false);
-    if (plainFrames == labelSpace)
-    {
-      plainFrames.clear(); // no branches: the same label space
-    }
+    const polycubehex::SkeletonLabelSpaces spaces = polycubehex::LabelSpacesOf(
+      mesh, skeleton.TrianglePoint, skeleton.Graph, skeleton.Frames, skeleton.Radius, skeleton.Limbs);
+    labelSpace = TriangleLabelSpace(skeleton, spaces.First);
+    plainFrames = TriangleLabelSpace(skeleton, spaces.Alternative);
   }
   this->UpdateProgress(0.2);
   std::vector<int> segments;
@@ -300,7 +298,7 @@ int vtkGHBECVTPolycube::RequestData(
   {
     // A thin protrusion's faces are small for the whole surface but not for the protrusion (PolycubeArms.h).
     parameters.ChartAreaFloors = polycubehex::ChartAreaFloors(
-      mesh, skeleton.TrianglePoint, skeleton.Graph, skeleton.Radius, this->MinimumChartArea);
+      mesh, skeleton.TrianglePoint, skeleton.Graph, skeleton.Limbs, this->MinimumChartArea);
   }
   polycubehex::PolycubeResult result;
   bool usedSkeleton = false;
@@ -316,15 +314,11 @@ int vtkGHBECVTPolycube::RequestData(
   }
 
   polycubehex::BuildSurfaceOutput(input, surface, labeled);
-  AddPolycubeArrays(result, usedSkeleton, refinementRounds, labeled);
   // Branches and arms (PolycubeArms.h) need the skeleton; without it, −1.
-  polycubehex::ArmCount arms{ -1, -1 };
-  if (this->UseCurveSkeleton)
-  {
-    arms = polycubehex::CountArms(mesh, skeleton.TrianglePoint, skeleton.Graph, skeleton.Radius, result.Charts);
-  }
-  polycubehex::AddFieldValue(labeled->GetFieldData(), "NumberOfBranches", arms.Branches);
-  polycubehex::AddFieldValue(labeled->GetFieldData(), "NumberOfArms", arms.Arms);
+  const polycubehex::ArmCount arms = this->UseCurveSkeleton
+    ? polycubehex::CountArms(mesh, skeleton.TrianglePoint, skeleton.Graph, skeleton.Limbs, result.Charts)
+    : polycubehex::ArmCount{ -1, -1 };
+  AddPolycubeArrays(result, usedSkeleton, refinementRounds, arms, labeled);
   polycube->ShallowCopy(labeled);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();

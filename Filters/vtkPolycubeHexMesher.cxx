@@ -105,10 +105,9 @@ struct Fidelity
   double Crease = 0.0; ///< CreaseDeviation (below)
 };
 
-// The input's creases — edges whose two triangles' normals turn by more than CreaseAngle — should lie on hex edges:
-// the largest distance from a crease edge's ends and midpoint to the nearest edge of the hex mesh's boundary (0
-// without creases).
-constexpr double CreaseAngle = 30.0;
+// The input's creases — edges whose two triangles' normals turn by more than CreaseAngle (HexSmoothing.h) — should
+// lie on hex edges: the largest distance from a crease edge's ends and midpoint to the nearest edge of the hex
+// mesh's boundary (0 without creases).
 
 double CreaseDeviation(const polycubehex::TriangleMesh& input, const polycubehex::MeshTopology& topology,
   vtkPolyData* boundary)
@@ -131,7 +130,7 @@ double CreaseDeviation(const polycubehex::TriangleMesh& input, const polycubehex
   locator->SetDataSet(edges);
   locator->BuildLocator();
   const std::vector<polycubehex::Vec3> normals = polycubehex::TriangleNormals(input);
-  const double creaseCosine = std::cos(CreaseAngle * vtkMath::Pi() / 180.0);
+  const double creaseCosine = std::cos(polycubehex::CreaseAngle * vtkMath::Pi() / 180.0);
   const polycubehex::CompressedRows& edgeTriangles = topology.GetEdgeTriangles();
   double deviation = 0.0;
   for (int e = 0; e < topology.NumberOfEdges(); ++e)

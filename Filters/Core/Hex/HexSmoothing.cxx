@@ -16,9 +16,6 @@ namespace polycubehex
 
 namespace
 {
-// A polycube edge on a crease of the input sharper than this stays where the mapping put it, so that the
-// shape's sharp edges stay sharp; on a smooth part its vertices slide on the surface like the others.
-constexpr double CreaseAngle = 30.0;
 // The scaled Jacobian does not see an edge's length, so a max-min climb can shrink a hex edge to nothing (a
 // corner at 0 beats one at −0.5) and leave a hex no later move can open. A move may not shorten an edge below
 // this fraction of its length before the smoothing, unless the edge was shorter still.

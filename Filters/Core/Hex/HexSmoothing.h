@@ -24,6 +24,11 @@
 namespace polycubehex
 {
 
+/// Degrees above which the normals of neighbouring input triangles make a crease. A polycube edge on a crease
+/// stays where the mapping put it, so that the shape's sharp edges stay sharp (on a smooth part its vertices slide
+/// on the surface like the others); vtkPolycubeHexMesher's CreaseDeviation measures creases by the same angle.
+constexpr double CreaseAngle = 30.0;
+
 struct HexSmoothingParameters
 {
   int SmoothingIterations = 30;

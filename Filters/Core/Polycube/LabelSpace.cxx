@@ -1,7 +1,6 @@
 #include "Polycube/LabelSpace.h"
 
 #include "Mesh/Curvature.h"
-#include "Polycube/PolycubeArms.h"
 
 #include <Eigen/Geometry>
 
@@ -276,10 +275,10 @@ std::vector<Eigen::Matrix3d> SkeletonLabelSpace(const TriangleMesh& mesh,
 
 std::vector<Eigen::Matrix3d> BodyAndBranchesLabelSpace(const TriangleMesh& mesh,
   const std::vector<int>& triangleSkeletonPoint, const SkeletonGraph& skeleton, const SkeletonFrames& frames,
-  const std::vector<double>& radius, const Eigen::Matrix3d& body)
+  const std::vector<SkeletonLimb>& limbs, const Eigen::Matrix3d& body)
 {
   const int n = skeleton.NumberOfPoints();
-  std::vector<SkeletonLimb> branches = SkeletonLimbs(skeleton, radius);
+  std::vector<SkeletonLimb> branches = limbs;
   branches.erase(std::remove_if(branches.begin(), branches.end(), [](const SkeletonLimb& l) { return !l.IsBranch; }),
     branches.end());
   std::vector<Eigen::Matrix3d> labelSpace(n, body);
@@ -317,14 +316,19 @@ std::vector<Eigen::Matrix3d> BodyAndBranchesLabelSpace(const TriangleMesh& mesh,
   return labelSpace;
 }
 
-std::vector<Eigen::Matrix3d> LabelSpaceOf(const TriangleMesh& mesh, const std::vector<int>& triangleSkeletonPoint,
-  const SkeletonGraph& skeleton, const SkeletonFrames& frames, const std::vector<double>& radius)
+SkeletonLabelSpaces LabelSpacesOf(const TriangleMesh& mesh, const std::vector<int>& triangleSkeletonPoint,
+  const SkeletonGraph& skeleton, const SkeletonFrames& frames, const std::vector<double>& radius,
+  const std::vector<SkeletonLimb>& limbs)
 {
-  const std::vector<SkeletonLimb> limbs = SkeletonLimbs(skeleton, radius);
-  const bool branched = std::any_of(limbs.begin(), limbs.end(), [](const SkeletonLimb& l) { return l.IsBranch; });
-  return branched ? BodyAndBranchesLabelSpace(
-                      mesh, triangleSkeletonPoint, skeleton, frames, radius, Eigen::Matrix3d::Identity())
-                  : SkeletonLabelSpace(mesh, triangleSkeletonPoint, skeleton, frames, radius);
+  SkeletonLabelSpaces spaces;
+  spaces.First = SkeletonLabelSpace(mesh, triangleSkeletonPoint, skeleton, frames, radius);
+  if (HasBranch(limbs))
+  {
+    spaces.Alternative = std::move(spaces.First);
+    spaces.First =
+      BodyAndBranchesLabelSpace(mesh, triangleSkeletonPoint, skeleton, frames, limbs, Eigen::Matrix3d::Identity());
+  }
+  return spaces;
 }
 
 } // namespace polycubehex

@@ -25,9 +25,10 @@
 #ifndef PolycubeHex_LabelSpace_h
 #define PolycubeHex_LabelSpace_h
 
+#include "Mesh/TriangleMesh.h"
+#include "Polycube/PolycubeArms.h"
 #include "Skeleton/SkeletonFrames.h"
 #include "Skeleton/SkeletonGraph.h"
-#include "Mesh/TriangleMesh.h"
 
 #include <Eigen/Dense>
 
@@ -52,26 +53,36 @@ std::vector<Eigen::Matrix3d> SkeletonLabelSpace(const TriangleMesh& mesh,
  * Label space of a body with branches (PolycubeArms.h: legs, ears, tails): `body` wherever the shape is not a
  * branch, and along each branch, beyond its base, its frames aligned with its flat sides and straightened, turned
  * by the cube rotation nearest the body where it leaves it and blended from the body over two of its radii.
+ * @param limbs SkeletonLimbs(skeleton, radius).
  */
 std::vector<Eigen::Matrix3d> BodyAndBranchesLabelSpace(const TriangleMesh& mesh,
   const std::vector<int>& triangleSkeletonPoint, const SkeletonGraph& skeleton, const SkeletonFrames& frames,
-  const std::vector<double>& radius, const Eigen::Matrix3d& body);
+  const std::vector<SkeletonLimb>& limbs, const Eigen::Matrix3d& body);
+
+/// Per skeleton point, the label space the filter labels in first, and the one it tries after the first and world
+/// axes both failed (empty: none).
+struct SkeletonLabelSpaces
+{
+  std::vector<Eigen::Matrix3d> First;
+  std::vector<Eigen::Matrix3d> Alternative;
+};
 
 /**
- * The label space the filter labels in: with branches, BodyAndBranchesLabelSpace with the world's axes as the
- * body; without (a tube, a cycle, a shape of handles), SkeletonLabelSpace. A skeleton's frames straighten a tube,
- * but along a body that is no tube (the bunny's trunk, a head) they turn with a skeleton that only wanders
- * through it, and the chains snapped from a limb's tip (DecomposeSkeleton's root) orient the body arbitrarily:
- * every shared model with branches folded there (the bunny 367 triangles, homer 1532, cheburashka 690), and only
- * the world-axes fallback gave a polycube, which flattened the limbs. With the body in world axes and the limbs
- * straightened the bunny is valid in the skeleton's frames, both ears arms (Hausdorff 2.4% of the diagonal against
- * 4.1%), the dumbbell's worst hex 0.161 against 0.086 (and 6.5 s against 55 s). Not everywhere: cheburashka in 9
- * random poses was valid in 3 with it against 7 with the plain frames, so the filter tries those too when the body
- * and branches and world axes both fail (PolycubeParameters::AlternativeLabelSpace): 7 of 9 again, and homer 7
- * against 6.
+ * With branches, BodyAndBranchesLabelSpace with the world's axes as the body first, and SkeletonLabelSpace's plain
+ * frames as the alternative; without (a tube, a cycle, a shape of handles), SkeletonLabelSpace alone. A skeleton's
+ * frames straighten a tube, but along a body that is no tube (the bunny's trunk, a head) they turn with a skeleton
+ * that only wanders through it, and the chains snapped from a limb's tip (DecomposeSkeleton's root) orient the body
+ * arbitrarily: every shared model with branches folded there (the bunny 367 triangles, homer 1532, cheburashka
+ * 690), and only the world-axes fallback gave a polycube, which flattened the limbs. With the body in world axes
+ * and the limbs straightened the bunny is valid in the skeleton's frames, both ears arms (Hausdorff 2.4% of the
+ * diagonal against 4.1%), the dumbbell's worst hex 0.161 against 0.086 (and 6.5 s against 55 s). Not everywhere:
+ * cheburashka in 9 random poses was valid in 3 with it against 7 with the plain frames, hence the alternative
+ * (PolycubeParameters::AlternativeLabelSpace): 7 of 9 again, and homer 7 against 6.
+ * @param limbs SkeletonLimbs(skeleton, radius).
  */
-std::vector<Eigen::Matrix3d> LabelSpaceOf(const TriangleMesh& mesh, const std::vector<int>& triangleSkeletonPoint,
-  const SkeletonGraph& skeleton, const SkeletonFrames& frames, const std::vector<double>& radius);
+SkeletonLabelSpaces LabelSpacesOf(const TriangleMesh& mesh, const std::vector<int>& triangleSkeletonPoint,
+  const SkeletonGraph& skeleton, const SkeletonFrames& frames, const std::vector<double>& radius,
+  const std::vector<SkeletonLimb>& limbs);
 
 } // namespace polycubehex
 

@@ -61,7 +61,7 @@ struct PolycubeParameters
   /// chartAreaFloors), for floors that follow the shape's local size (PolycubeArms.h).
   std::vector<double> ChartAreaFloors;
   /// Per triangle, optional: a second label space that the first passes try, after the given one and world axes
-  /// both failed (ConstructPolycubeWithFallback; for the skeleton's plain frames beside LabelSpaceOf's body and
+  /// both failed (ConstructPolycubeWithFallback; for the skeleton's plain frames beside LabelSpacesOf's body and
   /// branches).
   std::vector<Eigen::Matrix3d> AlternativeLabelSpace;
 };

@@ -142,8 +142,13 @@ std::vector<SkeletonLimb> SkeletonLimbs(const SkeletonGraph& skeleton, const std
   return limbs;
 }
 
+bool HasBranch(const std::vector<SkeletonLimb>& limbs)
+{
+  return std::any_of(limbs.begin(), limbs.end(), [](const SkeletonLimb& limb) { return limb.IsBranch; });
+}
+
 ArmCount CountArms(const TriangleMesh& mesh, const std::vector<int>& triangleSkeletonPoint,
-  const SkeletonGraph& skeleton, const std::vector<double>& radius, const std::vector<int>& charts)
+  const SkeletonGraph& skeleton, const std::vector<SkeletonLimb>& limbs, const std::vector<int>& charts)
 {
   ArmCount count;
   const int nt = mesh.NumberOfTriangles();
@@ -154,7 +159,7 @@ ArmCount CountArms(const TriangleMesh& mesh, const std::vector<int>& triangleSke
     area[t] = TriangleArea(mesh, t);
     chartArea[charts[t]] += area[t];
   }
-  for (const SkeletonLimb& limb : SkeletonLimbs(skeleton, radius))
+  for (const SkeletonLimb& limb : limbs)
   {
     if (!limb.IsBranch)
     {
@@ -191,7 +196,7 @@ ArmCount CountArms(const TriangleMesh& mesh, const std::vector<int>& triangleSke
 }
 
 std::vector<double> ChartAreaFloors(const TriangleMesh& mesh, const std::vector<int>& triangleSkeletonPoint,
-  const SkeletonGraph& skeleton, const std::vector<double>& radius, double minimumChartArea)
+  const SkeletonGraph& skeleton, const std::vector<SkeletonLimb>& limbs, double minimumChartArea)
 {
   double total = 0.0;
   for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
@@ -199,7 +204,7 @@ std::vector<double> ChartAreaFloors(const TriangleMesh& mesh, const std::vector<
     total += TriangleArea(mesh, t);
   }
   std::vector<double> pointFloor(skeleton.NumberOfPoints(), minimumChartArea * total);
-  for (const SkeletonLimb& limb : SkeletonLimbs(skeleton, radius))
+  for (const SkeletonLimb& limb : limbs)
   {
     for (size_t i = 0; limb.IsBranch && i < limb.Points.size(); ++i)
     {

@@ -44,21 +44,26 @@ struct ArmCount
   int Arms = 0; ///< branches with a polycube arm of their own
 };
 
+/// Whether any of `limbs` is a branch.
+bool HasBranch(const std::vector<SkeletonLimb>& limbs);
+
 /**
  * @param triangleSkeletonPoint per triangle of `mesh`, its skeleton point (all valid).
+ * @param limbs SkeletonLimbs(skeleton, …).
  * @param charts per triangle, its polycube chart.
  */
 ArmCount CountArms(const TriangleMesh& mesh, const std::vector<int>& triangleSkeletonPoint,
-  const SkeletonGraph& skeleton, const std::vector<double>& radius, const std::vector<int>& charts);
+  const SkeletonGraph& skeleton, const std::vector<SkeletonLimb>& limbs, const std::vector<int>& charts);
 
 /**
  * Per triangle, the area below which the repair takes a chart holding it for noise (RepairLabeling): the global
  * minimumChartArea × the surface's area, or on a branch (beyond its base) half its radius squared where that is
  * smaller. A thin protrusion's faces are small against the whole surface — a leg's cap, an ear's rim — and a global
  * floor merges them away, and the protrusion with them; half r² keeps a branch's cap (about 1.8 r²) and sides.
+ * @param limbs SkeletonLimbs(skeleton, …).
  */
 std::vector<double> ChartAreaFloors(const TriangleMesh& mesh, const std::vector<int>& triangleSkeletonPoint,
-  const SkeletonGraph& skeleton, const std::vector<double>& radius, double minimumChartArea);
+  const SkeletonGraph& skeleton, const std::vector<SkeletonLimb>& limbs, double minimumChartArea);
 
 } // namespace polycubehex
 
