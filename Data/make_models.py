@@ -137,6 +137,18 @@ def cad_block():
     return polydata(points, triangles)
 
 
+def finned_block():
+    """A 4 x 3 x 1 block with a thin fin on top: 0.1 thick (a third of a default cell), 1.5 tall and 4 long, made of
+    voxels (the fin: a row of 4 x 1 x 2 voxels on the block's middle row) squeezed along y by a piecewise-linear map
+    (y in [1, 2] onto [1.45, 1.55]) and the fin's height scaled to 1.5, 4 quads a voxel face: every face planar and
+    axis aligned, the fin thinner than the cells."""
+    voxels = [(i, j, 0) for i in range(4) for j in range(3)] + [(i, 1, k) for i in range(4) for k in (1, 2)]
+    points, triangles = voxel_surface(voxels, 4)
+    points[:, 1] = np.interp(points[:, 1], [0.0, 1.0, 2.0, 3.0], [0.0, 1.45, 1.55, 3.0])
+    points[:, 2] = np.where(points[:, 2] > 1.0, 1.0 + 0.75 * (points[:, 2] - 1.0), points[:, 2])
+    return polydata(points, triangles)
+
+
 def parabola():
     """A tube of square section (0.4 x 0.4) swept along the parabola y = 0.5 x^2, x in [-2.5, 2.5]
     (the U of the paper's Fig. 2; the ends turn by 68 degrees): a straight 40 x 1 x 1 voxel bar bent by mapping
@@ -314,6 +326,7 @@ MODELS = {
     "y_tubes": y_tubes,
     "quadruped": quadruped,
     "cad_block": cad_block,
+    "finned_block": finned_block,
     "eared_sphere": eared_sphere,
 }
 

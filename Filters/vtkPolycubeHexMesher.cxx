@@ -281,6 +281,7 @@ int vtkPolycubeHexMesher::RequestData(
   parameters.Smoothing.SmoothingIterations = this->SmoothingIterations;
   parameters.Smoothing.OptimizationIterations = this->OptimizationIterations;
   parameters.Smoothing.ProjectToSurface = this->ProjectToSurface;
+  parameters.Smoothing.FitBoundary = this->BoundaryFitting;
   this->UpdateProgress(0.05);
   const polycubehex::HexMesherResult result = polycubehex::MeshPolycube(
     mesh, polycube, labels, parameters, [this](double f) { this->UpdateProgress(0.05 + 0.85 * f); });
@@ -336,4 +337,5 @@ void vtkPolycubeHexMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "OptimizationIterations: " << this->OptimizationIterations << "\n";
   os << indent << "ProjectToSurface: " << (this->ProjectToSurface ? "On" : "Off") << "\n";
+  os << indent << "BoundaryFitting: " << (this->BoundaryFitting ? "On" : "Off") << "\n";
 }

@@ -102,6 +102,18 @@ public:
   vtkBooleanMacro(ProjectToSurface, bool);
   ///@}
 
+  ///@{
+  /**
+   * Last step of the smoothing: the input's samples that the boundary misses by more than 0.3 boundary edges pull
+   * the nearest boundary faces' vertices, which slide on the input towards them (onto tips, ears and creases that
+   * the mapping missed), each move kept when no hex around it falls below min(its worst, 0.4). Needs
+   * ProjectToSurface. Default on.
+   */
+  vtkSetMacro(BoundaryFitting, bool);
+  vtkGetMacro(BoundaryFitting, bool);
+  vtkBooleanMacro(BoundaryFitting, bool);
+  ///@}
+
 protected:
   vtkPolycubeHexMesher();
   ~vtkPolycubeHexMesher() override = default;
@@ -117,6 +129,7 @@ protected:
   int SmoothingIterations = 30;
   int OptimizationIterations = 100;
   bool ProjectToSurface = true;
+  bool BoundaryFitting = true;
 
 private:
   vtkPolycubeHexMesher(const vtkPolycubeHexMesher&) = delete;

@@ -78,6 +78,15 @@
           sharp creases stay put); off: the boundary stays where the parametric mapping put it.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="BoundaryFitting" command="SetBoundaryFitting" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Last step of the smoothing: where the hex mesh's boundary misses the input by more than 0.3 boundary
+          edges (a tip, an ear, a crease no vertex sits on), the vertices of the nearest boundary faces slide on the
+          input towards the missed part, each move kept when no hex around it falls below the smaller of its
+          worst scaled Jacobian and 0.4. Needs ProjectToSurface.
+        </Documentation>
+      </IntVectorProperty>
 
       <PropertyGroup label="Grid">
         <Property name="CellSize"/>
@@ -89,6 +98,7 @@
         <Property name="SmoothingIterations"/>
         <Property name="OptimizationIterations"/>
         <Property name="ProjectToSurface"/>
+        <Property name="BoundaryFitting"/>
       </PropertyGroup>
 
       <OutputPort name="Hex Mesh" index="0" id="port0"/>

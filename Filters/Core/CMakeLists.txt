@@ -19,6 +19,7 @@ set(mesh_sources
   Mesh/SurfaceCheck.cxx
   Mesh/SurfaceRefinement.cxx
   Mesh/SurfaceSmoothing.cxx
+  Mesh/TriangleLocator.cxx
   Mesh/TriangleMesh.cxx)
 set(numerics_sources
   Numerics/LBFGS.cxx
@@ -44,6 +45,7 @@ set(polycube_sources
   Polycube/PolycubePass.cxx
   Polycube/PolycubeUntangling.cxx)
 set(hex_sources
+  Hex/BoundaryFitting.cxx
   Hex/HexMesh.cxx
   Hex/HexMesher.cxx
   Hex/HexSmoothing.cxx

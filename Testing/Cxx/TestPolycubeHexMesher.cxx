@@ -1,6 +1,7 @@
 // vtkPolycubeHexMesher on the Data models: all-hex, conforming meshes with no inverted hex, a closed manifold
 // boundary of the input's genus, scaled Jacobian ≥ 0.5, Hausdorff ≤ 1% of the diagonal, volume within 2%;
-// a CAD tessellation (a cylinder whose triangles span it); pillowing; ProjectToSurface off keeps the boundary where the mapping put it; field data against the cell data;
+// a CAD tessellation (a cylinder whose triangles span it); pillowing; ProjectToSurface off keeps the boundary where the mapping put it;
+// BoundaryFitting brings the boundary closer to a thin fin and a dumbbell without lowering the worst hex; field data against the cell data;
 // the retry for a poor worst hex; determinism; progress; errors on what is not a valid polycube.
 #include "FilterTesting.h"
 #include "vtkGHBECVTPolycube.h"
@@ -28,6 +29,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -400,6 +402,31 @@ void TestProjectToSurfaceOff(const std::string& data)
   CHECK(interiorMoved > 0.0);
 }
 
+// BoundaryFitting: on a block with a fin thinner than the cells and on the dumbbell, the boundary follows the input
+// more closely with it than without (Hausdorff and mean distance), and the mesh's worst hex is no worse: the
+// fitting never lowers the minimum scaled Jacobian (HexSmoothing.h).
+void TestBoundaryFitting(const std::string& data)
+{
+  for (const char* name : { "finned_block", "dumbbell" })
+  {
+    auto input = filtertesting::ReadSurface(data + "/" + name + ".vtp");
+    const Measured fitted = Measure(HexMesh(input));
+    const Measured unfitted = Measure(HexMesh(input, [](vtkPolycubeHexMesher* m) { m->BoundaryFittingOff(); }));
+    auto field = [](const Measured& m, const char* f) { return Field(m.Mesh, f); };
+    std::printf("%s, boundary fitting on / off: Hausdorff %.4f / %.4f, mean distance %.5f / %.5f of the diagonal, "
+                "scaled Jacobian min %.3f / %.3f, mean %.3f / %.3f\n",
+      name, field(fitted, "RelativeHausdorffDistance"), field(unfitted, "RelativeHausdorffDistance"),
+      field(fitted, "RelativeMeanDistance"), field(unfitted, "RelativeMeanDistance"),
+      field(fitted, "MinScaledJacobian"), field(unfitted, "MinScaledJacobian"), field(fitted, "MeanScaledJacobian"),
+      field(unfitted, "MeanScaledJacobian"));
+    CHECK_EQUAL(field(fitted, "NumberOfInvertedCells"), 0.0);
+    CHECK(field(fitted, "RelativeHausdorffDistance") < field(unfitted, "RelativeHausdorffDistance"));
+    CHECK(field(fitted, "RelativeMeanDistance") < field(unfitted, "RelativeMeanDistance"));
+    CHECK(field(fitted, "MinScaledJacobian") >= field(unfitted, "MinScaledJacobian"));
+    CHECK(fitted.Mesh->GetNumberOfCells() == unfitted.Mesh->GetNumberOfCells());
+  }
+}
+
 void TestCellSize(const std::string& data)
 {
   auto lBlock = filtertesting::ReadSurface(data + "/l_block.vtp");
@@ -553,6 +580,7 @@ int main(int argc, char* argv[])
   TestCADCone();
   TestPillowing(data);
   TestProjectToSurfaceOff(data);
+  TestBoundaryFitting(data);
   TestCellSize(data);
   TestAcceptableScaledJacobian(data);
   TestDeterminism(data);

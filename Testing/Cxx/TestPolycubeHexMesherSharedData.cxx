@@ -2,7 +2,9 @@
 // defaults, then vtkPolycubeHexMesher with its defaults): for each model hexes, min/mean scaled Jacobian,
 // inverted hexes, Hausdorff distance and seconds. Zero inverted hexes on every model with a valid polycube,
 // and a minimum and mean scaled Jacobian at least the authors' hand-assisted meshes' (fertility 0.202 / 0.798,
-// rockerarm 0.101 / 0.817, hepta 0.242 / 0.897). A model without a valid polycube is reported, not meshed.
+// rockerarm 0.101 / 0.817, hepta 0.242 / 0.897). The boundary fitting against the same mesher without it: a
+// Hausdorff distance no larger, a worst hex no worse, the hepta's distance more than halved. A model without a
+// valid polycube is reported, not meshed.
 // Then fertility in three rotated poses where only a cube-aligned pose of its own gives a valid polycube (its axes
 // rotated against the input's): where the lattice folded a short polycube edge (117°), where the default cells
 // left a nearly flat hex (30° about z), and where the skeleton's frames gave the polycube and the lattice folded it
@@ -69,6 +71,25 @@ int main(int argc, char* argv[])
     CHECK_EQUAL(field("NumberOfInvertedCells"), 0.0);
     CHECK(field("MinScaledJacobian") >= model.ReferenceMinimum);
     CHECK(field("MeanScaledJacobian") >= model.ReferenceMean);
+
+    // The boundary fitting brings the boundary no farther from the input and the worst hex no lower; on the
+    // hepta, whose tabs' tips and edges the mapping misses, it more than halves the Hausdorff distance.
+    vtkNew<vtkPolycubeHexMesher> unfitted;
+    unfitted->SetInputConnection(polycube->GetOutputPort(0));
+    unfitted->BoundaryFittingOff();
+    unfitted->Update();
+    vtkUnstructuredGrid* without = unfitted->GetOutput(0);
+    auto fieldWithout = [without](const char* name) { return without->GetFieldData()->GetArray(name)->GetTuple1(0); };
+    std::printf("  without the boundary fitting: Hausdorff %.4f, mean distance %.5f, scaled Jacobian min %.3f mean "
+                "%.3f; with it: mean distance %.5f\n",
+      fieldWithout("RelativeHausdorffDistance"), fieldWithout("RelativeMeanDistance"), fieldWithout("MinScaledJacobian"),
+      fieldWithout("MeanScaledJacobian"), field("RelativeMeanDistance"));
+    CHECK(field("RelativeHausdorffDistance") <= fieldWithout("RelativeHausdorffDistance"));
+    CHECK(field("MinScaledJacobian") >= fieldWithout("MinScaledJacobian"));
+    if (std::string(model.File) == "hepta_hexgen.obj")
+    {
+      CHECK(field("RelativeHausdorffDistance") < 0.5 * fieldWithout("RelativeHausdorffDistance"));
+    }
   }
   std::cout << meshed << " of 6 models meshed\n";
   const std::string fertility = shared + "/fertility_hexgen.obj";

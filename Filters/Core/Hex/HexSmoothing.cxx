@@ -3,6 +3,7 @@
 #include "Mesh/Curvature.h"
 #include "Hex/HexUntangling.h"
 #include "Hex/StarQuality.h"
+#include "Hex/BoundaryFitting.h"
 #include "Hex/SurfaceProjection.h"
 
 #include <Eigen/Dense>
@@ -48,6 +49,16 @@ constexpr int MeanRelaxStages = 1;
 constexpr int MaxMeanClimbSweeps = 20;
 constexpr double MeanClimbQuality = 0.999;
 constexpr double MinMeanClimbGain = 1e-3;
+// The boundary fitting (BoundaryFitting.h): rounds at most; an input sample farther than FitTolerance times the
+// mean boundary edge pulls (closer, the gap is mostly the chord of a bilinear face on a curved surface: pulling
+// from 0.05 edges gave the bunny a Hausdorff distance of 1.68% instead of 1.74% of the diagonal, for a mean scaled
+// Jacobian of 0.883 instead of 0.904); interior neighbours follow a boundary vertex by FitDrag of its move (without:
+// the hepta at 2.03% instead of 1.72%, the bunny at 2.09%); a move is kept when the worst hex around every moved
+// vertex stays at least min(before, max(FitQuality, the mesh's minimum)): the fitting never lowers the minimum.
+constexpr int MaxFitRounds = 20;
+constexpr double FitTolerance = 0.3;
+constexpr double FitDrag = 0.6;
+constexpr double FitQuality = 0.4;
 
 // Input triangles at a crease: the normal of a triangle sharing a vertex turns by more than CreaseAngle.
 std::vector<char> CreaseTriangles(const TriangleMesh& input, const MeshTopology& topology, const std::vector<Vec3>& normals)
@@ -93,7 +104,9 @@ public:
   void Optimize(bool report);
   void Untangle() { UntangleHexes(this->Mesh, this->Boundary); }
   void Relax(bool forMean, int rounds, int progressOffset);
-  void ClimbMean();
+  void ClimbMean(bool interiorOnly);
+  void FitBoundary();
+  bool FitMove(int v, const Vec3& pull, double quality);
   void Report(double f)
   {
     // The optimization of the worst hexes runs again inside each relaxation round, whose share of the bar comes
@@ -146,7 +159,7 @@ HexSmoother::HexSmoother(HexMesh& mesh, ParametricMap& map, const TriangleMesh& 
   , NumberOfPoints(mesh.NumberOfPoints())
   , Total(std::max(1,
       parameters.SmoothingIterations + parameters.OptimizationIterations + MaxMeanRelaxRounds + MaxRelaxRounds +
-        MaxMeanClimbSweeps))
+        2 * MaxMeanClimbSweeps + MaxFitRounds))
   , Hexes(VertexHexes(mesh))
   , Neighbours(HexVertexNeighbors(mesh))
 {
@@ -568,8 +581,9 @@ void HexSmoother::Relax(bool forMean, int rounds, int progressOffset)
   }
 }
 
-// Sweeps of single-vertex climbs on the sum of the scaled Jacobians around each vertex (MeanClimbQuality).
-void HexSmoother::ClimbMean()
+// Sweeps of single-vertex climbs on the sum of the scaled Jacobians around each vertex (MeanClimbQuality); of the
+// interior vertices only after the boundary fitting, which the boundary's climbs would undo.
+void HexSmoother::ClimbMean(bool interiorOnly)
 {
   HexMesh& mesh = this->Mesh;
   double floor = 0.0;
@@ -594,7 +608,7 @@ void HexSmoother::ClimbMean()
     std::vector<char> next(this->NumberOfPoints, 0);
     for (int v = 0; v < this->NumberOfPoints; ++v)
     {
-      if (!active[v] || !this->Movable(v))
+      if (!active[v] || !this->Movable(v) || (interiorOnly && this->Map.OnBoundary[v]))
       {
         continue;
       }
@@ -613,7 +627,9 @@ void HexSmoother::ClimbMean()
         }
       }
     }
-    this->Report(double(this->Total - MaxMeanClimbSweeps + sweep + 1) / this->Total);
+    const int offset =
+      interiorOnly ? this->Total - MaxMeanClimbSweeps : this->Total - 2 * MaxMeanClimbSweeps - MaxFitRounds;
+    this->Report(double(offset + sweep + 1) / this->Total);
     const double after = MeanQuality(mesh);
     if (after - mean < MinMeanClimbGain)
     {
@@ -622,6 +638,97 @@ void HexSmoother::ClimbMean()
     mean = after;
     active.swap(next);
   }
+}
+
+// Boundary vertex v by its pull, projected onto the input, its interior neighbours dragged by FitDrag of its move;
+// kept at the first of halving steps after which the worst hex around each moved vertex is at least
+// min(before, quality). A vertex on a polycube edge or corner slides too: the fitting is what puts one on a
+// crease or a tip that the mapping missed.
+bool HexSmoother::FitMove(int v, const Vec3& pull, double quality)
+{
+  std::vector<int> moved{ v };
+  for (const int* w = this->Neighbours.RowBegin(v); w != this->Neighbours.RowEnd(v); ++w)
+  {
+    if (!this->Map.OnBoundary[*w])
+    {
+      moved.push_back(*w);
+    }
+  }
+  std::vector<Vec3> previous;
+  double floor = quality;
+  for (int u : moved)
+  {
+    previous.push_back(this->Mesh.Points[u]);
+    floor = std::min(floor, this->WorstAround(u));
+  }
+  const SurfacePoint previousSurface = this->Map.Surface[v];
+  for (double step = 1.0; step > 0.1; step *= 0.5)
+  {
+    Vec3 target = previous[0];
+    for (int c = 0; c < 3; ++c)
+    {
+      target[c] += step * pull[c];
+    }
+    this->Map.Surface[v] = ProjectNear(this->Input, this->Topology, target, previousSurface.Triangle);
+    this->Mesh.Points[v] = Evaluate(this->Input, this->Map.Surface[v]);
+    for (std::size_t k = 1; k < moved.size(); ++k)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        this->Mesh.Points[moved[k]][c] = previous[k][c] + FitDrag * (this->Mesh.Points[v][c] - previous[0][c]);
+      }
+    }
+    bool kept = true;
+    for (std::size_t k = 0; k < moved.size() && kept; ++k)
+    {
+      kept = this->WorstAround(moved[k]) >= floor;
+    }
+    if (kept)
+    {
+      return true;
+    }
+    for (std::size_t k = 0; k < moved.size(); ++k)
+    {
+      this->Mesh.Points[moved[k]] = previous[k];
+    }
+    this->Map.Surface[v] = previousSurface;
+  }
+  return false;
+}
+
+// Rounds of pulls (BoundaryFitting.h) until no pulled vertex can move; then the interior climbs the mean again
+// around the boundary that moved.
+void HexSmoother::FitBoundary()
+{
+  double minimum = 0.0;
+  if (!this->Parameters.FitBoundary || !this->Parameters.ProjectToSurface || CountInvertedHexes(this->Mesh, &minimum) > 0)
+  {
+    return;
+  }
+  // A hex may fall to FitQuality for the shape's sake, but not below the mesh's worst.
+  const double quality = std::max(FitQuality, minimum);
+  const std::vector<Quad> quads = BoundaryQuads(this->Mesh);
+  const double edge = MeanQuadEdgeLength(this->Mesh, quads);
+  const std::vector<Vec3> samples = SurfaceSamples(this->Input, this->Topology, edge);
+  for (int round = 0; round < MaxFitRounds; ++round)
+  {
+    const BoundaryPulls pulls = FindBoundaryPulls(this->Mesh, quads, samples, FitTolerance * edge);
+    int moved = 0;
+    for (int v = 0; v < this->NumberOfPoints; ++v)
+    {
+      if (pulls.Weight[v] > 0.0 && this->Map.OnBoundary[v] && this->Map.Surface[v].Triangle >= 0)
+      {
+        moved += this->FitMove(v, pulls.Pull[v], quality);
+      }
+    }
+    this->Kept += moved;
+    this->Report(double(this->Total - MaxFitRounds - MaxMeanClimbSweeps + round + 1) / this->Total);
+    if (moved == 0)
+    {
+      break;
+    }
+  }
+  this->ClimbMean(true);
 }
 } // namespace
 
@@ -651,7 +758,8 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
   }
   smoother.Relax(true, MaxMeanRelaxRounds, 0);
   smoother.Relax(false, MaxRelaxRounds, MaxMeanRelaxRounds);
-  smoother.ClimbMean();
+  smoother.ClimbMean(false);
+  smoother.FitBoundary();
   smoother.Report(1.0);
   return smoother.Kept;
 }

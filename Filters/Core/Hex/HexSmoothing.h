@@ -11,7 +11,11 @@
  * climbs the gradient (central differences) of a soft minimum of the corner scaled Jacobians around it, with a halving
  * line search, boundary moves projected, each step kept only if it improves. Then relaxation rounds of the
  * boundary layers and the bad hexes together (HexUntangling.h), and last a climb of the mean: each vertex up the
- * sum of the scaled Jacobians around it, the mesh's minimum a floor.
+ * sum of the scaled Jacobians around it, the mesh's minimum a floor. Last the boundary fitting (BoundaryFitting.h):
+ * rounds in which the input samples farther than 0.3 boundary edges from the boundary pull the vertices of the
+ * nearest boundary faces, each move kept when no hex around it falls below min(its worst, 0.4); then the interior
+ * climbs the mean again. Measured (shared models, default cell size): the bunny's Hausdorff distance from 2.44% to
+ * 1.74% of the diagonal, the hepta's from 4.30% to 1.95%, mean scaled Jacobians within 0.01.
  *
  * Preconditions: `map` describes `mesh` (same vertices); the surface points are on `input`.
  */
@@ -34,6 +38,8 @@ struct HexSmoothingParameters
   int SmoothingIterations = 30;
   int OptimizationIterations = 100;
   bool ProjectToSurface = true; ///< off: boundary vertices stay where the mapping put them
+  /// Last, boundary vertices slide towards the parts of the input that the boundary misses (BoundaryFitting.h).
+  bool FitBoundary = true;
   double QualityThreshold = 0.6; ///< hexes below this scaled Jacobian are optimized
   /// Stop after the untangling when a hex is still inverted, without the relaxation and the mean's climb: for a
   /// caller that will discard such a mesh (its relaxation can grind for a minute on the folds).

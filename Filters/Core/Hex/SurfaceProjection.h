@@ -12,12 +12,10 @@
 #define PolycubeHex_SurfaceProjection_h
 
 #include "Hex/ParametricMapping.h"
+#include "Mesh/TriangleLocator.h"
 
 namespace polycubehex
 {
-
-/// Closest point of triangle t to p, as barycentric coordinates.
-Vec3 ClosestPointOnTriangle(const TriangleMesh& mesh, int t, const Vec3& p);
 
 SurfacePoint ProjectNear(const TriangleMesh& mesh, const MeshTopology& topology, const Vec3& p, int start);
 
