@@ -129,22 +129,9 @@ double CreaseDeviation(const polycubehex::TriangleMesh& input, const polycubehex
   vtkNew<vtkCellLocator> locator;
   locator->SetDataSet(edges);
   locator->BuildLocator();
-  const std::vector<polycubehex::Vec3> normals = polycubehex::TriangleNormals(input);
-  const double creaseCosine = std::cos(polycubehex::CreaseAngle * vtkMath::Pi() / 180.0);
-  const polycubehex::CompressedRows& edgeTriangles = topology.GetEdgeTriangles();
   double deviation = 0.0;
-  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  for (int e : polycubehex::CreaseEdges(input, topology, polycubehex::CreaseAngle))
   {
-    if (edgeTriangles.RowSize(e) != 2)
-    {
-      continue;
-    }
-    const polycubehex::Vec3& n1 = normals[edgeTriangles.RowBegin(e)[0]];
-    const polycubehex::Vec3& n2 = normals[edgeTriangles.RowBegin(e)[1]];
-    if (n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2] >= creaseCosine)
-    {
-      continue;
-    }
     const polycubehex::Vec3& a = input.Points[topology.GetEdgeVertices()[e][0]];
     const polycubehex::Vec3& b = input.Points[topology.GetEdgeVertices()[e][1]];
     for (double t : { 0.0, 0.5, 1.0 })

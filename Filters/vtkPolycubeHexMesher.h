@@ -106,8 +106,9 @@ public:
   /**
    * Last step of the smoothing: the input's samples that the boundary misses by more than 0.3 boundary edges pull
    * the nearest boundary faces' vertices, which slide on the input towards them (onto tips, ears and creases that
-   * the mapping missed), each move kept when no hex around it falls below min(its worst, 0.4). Needs
-   * ProjectToSurface. Default on.
+   * the mapping missed), each move kept when no hex around it falls below min(its worst, 0.4), never below the
+   * mesh's worst; the creases of a CAD tessellation pull from 0.05 edges, so that hex edges follow them (a chamfer
+   * inside a polycube face). Needs ProjectToSurface. Default on.
    */
   vtkSetMacro(BoundaryFitting, bool);
   vtkGetMacro(BoundaryFitting, bool);

@@ -84,7 +84,9 @@
           Last step of the smoothing: where the hex mesh's boundary misses the input by more than 0.3 boundary
           edges (a tip, an ear, a crease no vertex sits on), the vertices of the nearest boundary faces slide on the
           input towards the missed part, each move kept when no hex around it falls below the smaller of its
-          worst scaled Jacobian and 0.4. Needs ProjectToSurface.
+          worst scaled Jacobian and 0.4 (never below the mesh's worst). The creases of a CAD tessellation are
+          sampled along their length and pull from closer, so that boundary vertices go onto them and hex edges
+          follow them. Needs ProjectToSurface.
         </Documentation>
       </IntVectorProperty>
 

@@ -1,11 +1,14 @@
 // TriangleLocator against a brute-force search (points near, inside and far outside a sphere, and on a cone's
 // long thin triangles); FindBoundaryPulls on one unit hex: a sample 0.3 above the top face's centre pulls the top
 // face's four vertices by (0, 0, 0.3) and nothing else, one within the tolerance pulls nothing, one beyond a corner
-// pulls that corner alone; SurfaceSamples: a long edge is cut into pieces no longer than the spacing.
+// pulls that corner alone; SurfaceSamples and EdgeSamples: a long edge is cut into pieces no longer than the spacing;
+// FeatureCreases: a box's 12 edges are creases between planar faces, an icosphere's (its edges turn by 41.8° at level
+// 0) are creases but no feature, and a box's creases shorter than asked are dropped.
 #include "TestHarness.h"
 #include "TestMeshes.h"
 
 #include "Hex/BoundaryFitting.h"
+#include "Mesh/Curvature.h"
 #include "Mesh/TriangleLocator.h"
 
 #include <limits>
@@ -118,6 +121,28 @@ void TestSamples()
     CHECK_NEAR(samples[i][2], 0.0, 0.0);
   }
 }
+void TestFeatureCreases()
+{
+  std::vector<int> labels;
+  const TriangleMesh box = testmeshes::GridBox(4, 1.0, 2.0, 3.0, labels);
+  const MeshTopology boxTopology(box);
+  const std::vector<int> boxCreases = CreaseEdges(box, boxTopology, 30.0);
+  // 4 cells along each of the 12 edges.
+  CHECK_EQUAL(boxCreases.size(), std::size_t(48));
+  CHECK_EQUAL(FeatureCreases(box, boxTopology, boxCreases, 0.5).size(), std::size_t(48));
+  // The 12 edges are one connected set of crease edges, 24 long: all of it or nothing.
+  CHECK_EQUAL(FeatureCreases(box, boxTopology, boxCreases, 24.0).size(), std::size_t(48));
+  CHECK_EQUAL(FeatureCreases(box, boxTopology, boxCreases, 24.5).size(), std::size_t(0));
+  const std::vector<Vec3> samples = EdgeSamples(box, boxTopology, boxCreases, 0.2);
+  // Edges of 0.25, 0.5 and 0.75 in 2, 3 and 4 pieces: 16 of each, ends included.
+  CHECK_EQUAL(samples.size(), std::size_t(16 * (3 + 4 + 5)));
+
+  const TriangleMesh sphere = Icosphere(0);
+  const MeshTopology sphereTopology(sphere);
+  const std::vector<int> sphereCreases = CreaseEdges(sphere, sphereTopology, 30.0);
+  CHECK_EQUAL(sphereCreases.size(), std::size_t(30));
+  CHECK_EQUAL(FeatureCreases(sphere, sphereTopology, sphereCreases, 0.0).size(), std::size_t(0));
+}
 } // namespace
 
 int main()
@@ -127,5 +152,6 @@ int main()
   TestLocator(Cone(24, 3, 1.0, 6.0), 4.0, "cone of long triangles");
   TestPulls();
   TestSamples();
+  TestFeatureCreases();
   return testharness::Finish("TestBoundaryFitting");
 }

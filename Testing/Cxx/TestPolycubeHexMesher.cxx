@@ -255,24 +255,34 @@ double BruteForceCreaseDeviation(vtkPolyData* input, vtkUnstructuredGrid* mesh)
 void TestCreaseDeviation(const std::string& data)
 {
   // Creases (dihedral angle above 30°) should lie on hex edges. The box's and the L-block's creases are polycube
-  // edges, and lie on hex edges (deviation 0); the CAD block's chamfer is a crease inside a polycube face, which
-  // the mesh does not follow: its deviation is what a brute-force measure finds, above 0.
+  // edges, and lie on hex edges (deviation 0). The CAD block's chamfer is a crease inside a polycube face: without
+  // the boundary fitting the mesh smooths over it (1.5% of the diagonal); the fitting's crease samples put a row of
+  // boundary vertices on it, and the deviation falls below a third of that. Each figure is what a brute-force
+  // measure finds.
   for (const char* name : { "box", "l_block", "cad_block" })
   {
     auto input = filtertesting::ReadSurface(data + "/" + name + ".vtp");
-    vtkSmartPointer<vtkUnstructuredGrid> mesh = HexMesh(input, [](vtkPolycubeHexMesher*) {});
-    const double deviation = Field(mesh, "CreaseDeviation");
     const double diagonal = input->GetLength();
-    std::cout << name << ": crease deviation " << deviation / diagonal << " of the diagonal\n";
-    CHECK_NEAR(deviation, BruteForceCreaseDeviation(input, mesh), 1e-9 * diagonal);
-    CHECK_NEAR(Field(mesh, "RelativeCreaseDeviation") * diagonal, deviation, 1e-9 * diagonal);
+    double deviations[2] = { 0.0, 0.0 };
+    for (const bool fitting : { true, false })
+    {
+      vtkSmartPointer<vtkUnstructuredGrid> mesh =
+        HexMesh(input, [fitting](vtkPolycubeHexMesher* m) { m->SetBoundaryFitting(fitting); });
+      const double deviation = Field(mesh, "CreaseDeviation");
+      std::cout << name << (fitting ? "" : ", boundary fitting off") << ": crease deviation " << deviation / diagonal
+                << " of the diagonal\n";
+      CHECK_NEAR(deviation, BruteForceCreaseDeviation(input, mesh), 1e-9 * diagonal);
+      CHECK_NEAR(Field(mesh, "RelativeCreaseDeviation") * diagonal, deviation, 1e-9 * diagonal);
+      deviations[fitting ? 0 : 1] = deviation;
+    }
     if (std::string(name) == "cad_block")
     {
-      CHECK(deviation > 1e-3 * diagonal);
+      CHECK(deviations[1] > 1e-2 * diagonal);
+      CHECK(deviations[0] < deviations[1] / 3.0);
     }
     else
     {
-      CHECK(deviation <= 1e-9 * diagonal);
+      CHECK(deviations[0] <= 1e-9 * diagonal && deviations[1] <= 1e-9 * diagonal);
     }
   }
 }
@@ -404,14 +414,19 @@ void TestProjectToSurfaceOff(const std::string& data)
 
 // BoundaryFitting: on a block with a fin thinner than the cells and on the dumbbell, the boundary follows the input
 // more closely with it than without (Hausdorff and mean distance), and the mesh's worst hex is no worse: the
-// fitting never lowers the minimum scaled Jacobian (HexSmoothing.h).
+// fitting never lowers the minimum scaled Jacobian (HexSmoothing.h). Both on the first grid (no retry for a poor
+// worst hex): the fin's first grid is near AcceptableScaledJacobian, and which side of it each mesh falls on would
+// compare different grids.
 void TestBoundaryFitting(const std::string& data)
 {
   for (const char* name : { "finned_block", "dumbbell" })
   {
     auto input = filtertesting::ReadSurface(data + "/" + name + ".vtp");
-    const Measured fitted = Measure(HexMesh(input));
-    const Measured unfitted = Measure(HexMesh(input, [](vtkPolycubeHexMesher* m) { m->BoundaryFittingOff(); }));
+    const Measured fitted = Measure(HexMesh(input, [](vtkPolycubeHexMesher* m) { m->SetAcceptableScaledJacobian(0.0); }));
+    const Measured unfitted = Measure(HexMesh(input, [](vtkPolycubeHexMesher* m) {
+      m->SetAcceptableScaledJacobian(0.0);
+      m->BoundaryFittingOff();
+    }));
     auto field = [](const Measured& m, const char* f) { return Field(m.Mesh, f); };
     std::printf("%s, boundary fitting on / off: Hausdorff %.4f / %.4f, mean distance %.5f / %.5f of the diagonal, "
                 "scaled Jacobian min %.3f / %.3f, mean %.3f / %.3f\n",

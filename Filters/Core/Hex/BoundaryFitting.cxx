@@ -51,8 +51,32 @@ std::vector<Vec3> SurfaceSamples(const TriangleMesh& input, const MeshTopology& 
   return samples;
 }
 
+std::vector<Vec3> EdgeSamples(
+  const TriangleMesh& input, const MeshTopology& topology, const std::vector<int>& edges, double spacing)
+{
+  std::vector<Vec3> samples;
+  for (int e : edges)
+  {
+    const Vec3& a = input.Points[topology.GetEdgeVertices()[e][0]];
+    const Vec3& b = input.Points[topology.GetEdgeVertices()[e][1]];
+    const int pieces = std::max(1, static_cast<int>(std::ceil(Distance(a, b) / spacing)));
+    for (int k = 0; k <= pieces; ++k)
+    {
+      const double t = double(k) / pieces;
+      samples.push_back({ a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]) });
+    }
+  }
+  return samples;
+}
+
 BoundaryPulls FindBoundaryPulls(
   const HexMesh& mesh, const std::vector<Quad>& quads, const std::vector<Vec3>& samples, double tolerance)
+{
+  return FindBoundaryPulls(mesh, quads, samples, std::vector<double>(samples.size(), tolerance));
+}
+
+BoundaryPulls FindBoundaryPulls(const HexMesh& mesh, const std::vector<Quad>& quads, const std::vector<Vec3>& samples,
+  const std::vector<double>& tolerances)
 {
   BoundaryPulls pulls;
   pulls.Pull.assign(mesh.NumberOfPoints(), Vec3{ 0.0, 0.0, 0.0 });
@@ -63,11 +87,12 @@ BoundaryPulls FindBoundaryPulls(
   }
   const TriangleMesh boundary = BoundaryTriangles(mesh, quads);
   const TriangleLocator locator(boundary);
-  for (const Vec3& s : samples)
+  for (std::size_t i = 0; i < samples.size(); ++i)
   {
+    const Vec3& s = samples[i];
     const TriangleLocator::Closest closest = locator.FindClosest(s);
     pulls.Largest = std::max(pulls.Largest, closest.Distance);
-    if (!(closest.Distance > tolerance))
+    if (!(closest.Distance > tolerances[i]))
     {
       continue;
     }

@@ -11,6 +11,10 @@
  * missed, as in the two-sided fitting of surface approximation (Cohen-Steiner et al.'s variational shape
  * approximation, ICP with both directions).
  *
+ * The creases of a CAD tessellation (FeatureCreases) are sampled along their length and pull from closer: a crease
+ * inside a polycube face (a chamfer) lies on no polycube edge, and pulled from a twentieth of an edge the boundary
+ * vertices nearest to it go onto it, so that the hex edges between them run along it.
+ *
  * Preconditions: `quads` are the boundary faces of `mesh` (BoundaryQuads); the tolerance and the spacing are
  * positive.
  */
@@ -40,9 +44,17 @@ double MeanQuadEdgeLength(const HexMesh& mesh, const std::vector<Quad>& quads);
 /// long triangles have their crease edges sampled too.
 std::vector<Vec3> SurfaceSamples(const TriangleMesh& input, const MeshTopology& topology, double spacing);
 
+/// Points along the given edges of the input (its creases), at most `spacing` apart, their ends included.
+std::vector<Vec3> EdgeSamples(
+  const TriangleMesh& input, const MeshTopology& topology, const std::vector<int>& edges, double spacing);
+
 /// The pulls of the input points farther than `tolerance` from the boundary faces.
 BoundaryPulls FindBoundaryPulls(
   const HexMesh& mesh, const std::vector<Quad>& quads, const std::vector<Vec3>& samples, double tolerance);
+
+/// The same with a tolerance per sample.
+BoundaryPulls FindBoundaryPulls(const HexMesh& mesh, const std::vector<Quad>& quads, const std::vector<Vec3>& samples,
+  const std::vector<double>& tolerances);
 
 } // namespace polycubehex
 

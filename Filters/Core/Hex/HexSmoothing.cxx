@@ -59,6 +59,18 @@ constexpr int MaxFitRounds = 20;
 constexpr double FitTolerance = 0.3;
 constexpr double FitDrag = 0.6;
 constexpr double FitQuality = 0.4;
+// The input's creases (edges where the normal turns by more than CreaseAngle) are sampled every CreaseSpacing
+// boundary edges and pull from CreaseFitTolerance edges: a crease inside a polycube face (a chamfer) lies on no
+// polycube edge, and pulled from this close the boundary vertices nearest to it go onto it, so that hex edges run
+// along it (Data/cad_block.vtp: CreaseDeviation 1.52% -> 0.27% of the diagonal, Hausdorff 0.68% -> 0.13%; at 0.15
+// edges, 1.01% and 0.43%).
+// Only the creases of a CAD tessellation are sampled so (FeatureCreases, chains at least MinimumCreaseLength
+// boundary edges long): an organic surface's sharp noise is not (sampling every crease, the bunny's Hausdorff
+// distance rose from 1.74% to 2.05% and its mean scaled Jacobian fell by 0.015; every feature crease, however short,
+// 1.92%).
+constexpr double MinimumCreaseLength = 2.0;
+constexpr double CreaseSpacing = 0.5;
+constexpr double CreaseFitTolerance = 0.05;
 
 // Input triangles at a crease: the normal of a triangle sharing a vertex turns by more than CreaseAngle.
 std::vector<char> CreaseTriangles(const TriangleMesh& input, const MeshTopology& topology, const std::vector<Vec3>& normals)
@@ -709,10 +721,16 @@ void HexSmoother::FitBoundary()
   const double quality = std::max(FitQuality, minimum);
   const std::vector<Quad> quads = BoundaryQuads(this->Mesh);
   const double edge = MeanQuadEdgeLength(this->Mesh, quads);
-  const std::vector<Vec3> samples = SurfaceSamples(this->Input, this->Topology, edge);
+  std::vector<Vec3> samples = SurfaceSamples(this->Input, this->Topology, edge);
+  std::vector<double> tolerances(samples.size(), FitTolerance * edge);
+  const std::vector<int> creaseEdges = FeatureCreases(this->Input, this->Topology,
+    CreaseEdges(this->Input, this->Topology, CreaseAngle), MinimumCreaseLength * edge);
+  const std::vector<Vec3> creases = EdgeSamples(this->Input, this->Topology, creaseEdges, CreaseSpacing * edge);
+  samples.insert(samples.end(), creases.begin(), creases.end());
+  tolerances.resize(samples.size(), CreaseFitTolerance * edge);
   for (int round = 0; round < MaxFitRounds; ++round)
   {
-    const BoundaryPulls pulls = FindBoundaryPulls(this->Mesh, quads, samples, FitTolerance * edge);
+    const BoundaryPulls pulls = FindBoundaryPulls(this->Mesh, quads, samples, tolerances);
     int moved = 0;
     for (int v = 0; v < this->NumberOfPoints; ++v)
     {

@@ -12,10 +12,12 @@
  * line search, boundary moves projected, each step kept only if it improves. Then relaxation rounds of the
  * boundary layers and the bad hexes together (HexUntangling.h), and last a climb of the mean: each vertex up the
  * sum of the scaled Jacobians around it, the mesh's minimum a floor. Last the boundary fitting (BoundaryFitting.h):
- * rounds in which the input samples farther than 0.3 boundary edges from the boundary pull the vertices of the
- * nearest boundary faces, each move kept when no hex around it falls below min(its worst, 0.4); then the interior
- * climbs the mean again. Measured (shared models, default cell size): the bunny's Hausdorff distance from 2.44% to
- * 1.74% of the diagonal, the hepta's from 4.30% to 1.95%, mean scaled Jacobians within 0.01.
+ * rounds in which the input samples farther than 0.3 boundary edges from the boundary (0.05 edges for samples on the
+ * creases of a CAD tessellation, FeatureCreases) pull the vertices of the nearest boundary faces, each move kept when
+ * no hex around it falls below min(its worst, max(0.4, the mesh's minimum)); then the interior climbs the mean
+ * again. Measured (default cell size): the Hausdorff distance of the hepta from 4.30% to 1.78% of the diagonal, the
+ * bunny's from 2.44% to 1.74%, the engine mount's from 1.24% to 0.69%, Data/cad_block.vtp's crease deviation from
+ * 1.52% to 0.27%; mean scaled Jacobians within 0.02, minima never lower.
  *
  * Preconditions: `map` describes `mesh` (same vertices); the surface points are on `input`.
  */

@@ -1,5 +1,7 @@
 #include "Mesh/Curvature.h"
 
+#include "Common/UnionFind.h"
+
 #include <Eigen/Dense>
 
 #include <cmath>
@@ -107,6 +109,79 @@ std::vector<Tensor2> SecondFundamentalForms(const TriangleMesh& mesh, const std:
     forms[t] = { x[0], x[1], x[2] };
   }
   return forms;
+}
+
+std::vector<int> CreaseEdges(const TriangleMesh& mesh, const MeshTopology& topology, double degrees)
+{
+  const std::vector<Vec3> normals = TriangleNormals(mesh);
+  const double cosine = std::cos(degrees * 3.14159265358979323846 / 180.0);
+  const CompressedRows& edgeTriangles = topology.GetEdgeTriangles();
+  std::vector<int> creases;
+  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  {
+    if (edgeTriangles.RowSize(e) != 2)
+    {
+      continue;
+    }
+    const Vec3& n1 = normals[edgeTriangles.RowBegin(e)[0]];
+    const Vec3& n2 = normals[edgeTriangles.RowBegin(e)[1]];
+    if (n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2] < cosine)
+    {
+      creases.push_back(e);
+    }
+  }
+  return creases;
+}
+
+std::vector<int> FeatureCreases(
+  const TriangleMesh& mesh, const MeshTopology& topology, const std::vector<int>& creaseEdges, double minimumLength)
+{
+  UnionFind sets(mesh.NumberOfPoints());
+  for (int e : creaseEdges)
+  {
+    sets.Join(topology.GetEdgeVertices()[e][0], topology.GetEdgeVertices()[e][1]);
+  }
+  // Triangles coplanar with one of their edge neighbours.
+  const std::vector<Vec3> normals = TriangleNormals(mesh);
+  const double coplanar = std::cos(1.0 * 3.14159265358979323846 / 180.0);
+  const CompressedRows& edgeTriangles = topology.GetEdgeTriangles();
+  std::vector<char> planar(mesh.NumberOfTriangles(), 0);
+  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  {
+    if (edgeTriangles.RowSize(e) == 2)
+    {
+      const int a = edgeTriangles.RowBegin(e)[0], b = edgeTriangles.RowBegin(e)[1];
+      if (normals[a][0] * normals[b][0] + normals[a][1] * normals[b][1] + normals[a][2] * normals[b][2] > coplanar)
+      {
+        planar[a] = planar[b] = 1;
+      }
+    }
+  }
+  std::vector<double> length(mesh.NumberOfPoints(), 0.0);
+  std::vector<int> edges(mesh.NumberOfPoints(), 0), beside(mesh.NumberOfPoints(), 0);
+  for (int e : creaseEdges)
+  {
+    const std::array<int, 2>& ends = topology.GetEdgeVertices()[e];
+    const int set = sets.Find(ends[0]);
+    length[set] += Distance(mesh.Points[ends[0]], mesh.Points[ends[1]]);
+    ++edges[set];
+    bool planarBeside = false;
+    for (const int* t = edgeTriangles.RowBegin(e); t != edgeTriangles.RowEnd(e); ++t)
+    {
+      planarBeside = planarBeside || planar[*t];
+    }
+    beside[set] += planarBeside;
+  }
+  std::vector<int> features;
+  for (int e : creaseEdges)
+  {
+    const int set = sets.Find(topology.GetEdgeVertices()[e][0]);
+    if (length[set] >= minimumLength && 2 * beside[set] >= edges[set])
+    {
+      features.push_back(e);
+    }
+  }
+  return features;
 }
 
 } // namespace polycubehex
