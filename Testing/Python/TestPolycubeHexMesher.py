@@ -73,6 +73,23 @@ class MeshSurface(unittest.TestCase):
         self.assertEqual([s for i, s in enumerate(self.stages) if i == 0 or self.stages[i - 1] != s],
                          ["skeleton", "polycube", "hex"])
 
+    def test_boundary_fitting_option(self):
+        # The command with and without the boundary fitting on the CAD block: its chamfer is a crease inside a
+        # polycube face, which only the fitting's crease samples put hex edges on (Filters.TestPolycubeHexMesher).
+        reports = {}
+        with tempfile.TemporaryDirectory() as folder:
+            for option in ([], ["--no-boundary-fitting"]):
+                report = os.path.join(folder, "report.json")
+                run = subprocess.run([COMMAND, os.path.join(DATA, "cad_block.vtp"), "-o", os.path.join(folder, "m.vtu"),
+                                      "--report", report] + option, capture_output=True, text=True)
+                self.assertEqual(run.returncode, 0, run.stderr)
+                with open(report) as file:
+                    reports[bool(option)] = json.load(file)["hex"]
+        fitted, unfitted = reports[False], reports[True]
+        self.assertLess(fitted["crease_deviation_relative"], unfitted["crease_deviation_relative"] / 3)
+        self.assertLess(fitted["hausdorff_relative"], unfitted["hausdorff_relative"])
+        self.assertGreaterEqual(fitted["min_scaled_jacobian"], unfitted["min_scaled_jacobian"])
+
     def test_segmentation_always(self):
         grid, report = polycubehex.mesh_surface(read_surface(os.path.join(DATA, "box.vtp")), segmentation="always",
                                                 number_of_segments=2)

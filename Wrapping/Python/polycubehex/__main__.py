@@ -1,7 +1,7 @@
 """The polycubehex command: a closed triangle surface to an all-hex mesh.
 
   polycubehex INPUT -o OUTPUT [--report REPORT.json] [--cell-size H | --cells N] [--no-pillowing]
-              [--segmentation auto|always|never]
+              [--no-boundary-fitting] [--segmentation auto|always|never]
   polycubehex skeleton INPUT [-o PREFIX]
 
 The first form runs skeleton, polycube (with SLO pre-segmentation when the polycube without it is not
@@ -128,7 +128,8 @@ def mesh_command(args):
         return 2
     distances = vtkPolyData() if args.surface_distance else None
     grid, report = mesh_surface(surface, cell_size=args.cell_size, target_cells=args.cells,
-                                pillowing=not args.no_pillowing, segmentation=args.segmentation,
+                                pillowing=not args.no_pillowing, boundary_fitting=not args.no_boundary_fitting,
+                                segmentation=args.segmentation,
                                 progress=_stage_progress(), file_name=args.input, surface_distance=distances)
     for warning in report["warnings"]:
         print(f"polycubehex: warning: {warning}", file=sys.stderr)
@@ -196,6 +197,9 @@ def main(argv=None):
                         help="grid cell edge relative to the polycube's bounding-box diagonal (default 0.03)")
     parser.add_argument("--cells", type=int, default=0, help="about this many grid cells instead of --cell-size")
     parser.add_argument("--no-pillowing", action="store_true", help="no pillow layer along the boundary")
+    parser.add_argument("--no-boundary-fitting", action="store_true",
+                        help="leave the boundary where the smoothing put it (by default its vertices slide onto the "
+                             "tips, ears and creases it misses)")
     parser.add_argument("--segmentation", choices=("auto", "always", "never"), default="auto",
                         help="SLO pre-segmentation: only when it helps (default), always, never")
     return mesh_command(parser.parse_args(argv))

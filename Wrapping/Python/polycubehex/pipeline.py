@@ -78,13 +78,14 @@ def _bounding_box_diagonal(data):
 
 
 def mesh_surface(surface, cell_size=0.03, target_cells=0, pillowing=True, segmentation="auto", number_of_segments=8,
-                 progress=None, file_name=None, max_ring_area=0.1, surface_distance=None):
+                 progress=None, file_name=None, max_ring_area=0.1, surface_distance=None, boundary_fitting=True):
     """Hex-meshes a closed triangle surface (vtkPolyData).
 
     cell_size: grid cell edge relative to the polycube's bounding-box diagonal (ignored when target_cells > 0).
     max_ring_area: vtkGHBECVTPolycube's MaximumRingArea (a CAD tessellation is refined above it; 1: never).
     segmentation: "auto" (SLO pre-segmentation only when the polycube without it is not valid), "always" or
-    "never". progress: called as progress(stage, fraction). surface_distance: a vtkPolyData that, on success, gets
+    "never". boundary_fitting: vtkPolycubeHexMesher's BoundaryFitting (boundary vertices slide onto the tips, ears
+    and creases the boundary misses). progress: called as progress(stage, fraction). surface_distance: a vtkPolyData that, on success, gets
     the checked input surface with point data SurfaceDistance (each point's distance to the hex mesh's boundary).
     Returns (vtkUnstructuredGrid or None, report).
     """
@@ -151,6 +152,7 @@ def mesh_surface(surface, cell_size=0.03, target_cells=0, pillowing=True, segmen
         mesher.SetCellSize(cell_size)
         mesher.SetTargetNumberOfCells(target_cells)
         mesher.SetPillowing(pillowing)
+        mesher.SetBoundaryFitting(boundary_fitting)
         stages["hex"]["seconds"] = _run(mesher, "hex", progress, report["warnings"])
         grid = mesher.GetOutput(0)
         report["hex"] = {
