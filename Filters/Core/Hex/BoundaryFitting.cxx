@@ -34,19 +34,26 @@ double MeanQuadEdgeLength(const HexMesh& mesh, const std::vector<Quad>& quads)
   return quads.empty() ? 0.0 : sum / (4.0 * quads.size());
 }
 
+namespace
+{
+// Points of the segment ab at most `spacing` apart: the inner ones, and its ends when `ends`.
+void AppendSegmentSamples(const Vec3& a, const Vec3& b, double spacing, bool ends, std::vector<Vec3>& samples)
+{
+  const int pieces = std::max(1, static_cast<int>(std::ceil(Distance(a, b) / spacing)));
+  for (int k = ends ? 0 : 1; k <= (ends ? pieces : pieces - 1); ++k)
+  {
+    const double t = double(k) / pieces;
+    samples.push_back({ a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]) });
+  }
+}
+} // namespace
+
 std::vector<Vec3> SurfaceSamples(const TriangleMesh& input, const MeshTopology& topology, double spacing)
 {
   std::vector<Vec3> samples = input.Points;
   for (const std::array<int, 2>& e : topology.GetEdgeVertices())
   {
-    const Vec3& a = input.Points[e[0]];
-    const Vec3& b = input.Points[e[1]];
-    const int pieces = static_cast<int>(std::ceil(Distance(a, b) / spacing));
-    for (int k = 1; k < pieces; ++k)
-    {
-      const double t = double(k) / pieces;
-      samples.push_back({ a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]) });
-    }
+    AppendSegmentSamples(input.Points[e[0]], input.Points[e[1]], spacing, false, samples);
   }
   return samples;
 }
@@ -57,14 +64,8 @@ std::vector<Vec3> EdgeSamples(
   std::vector<Vec3> samples;
   for (int e : edges)
   {
-    const Vec3& a = input.Points[topology.GetEdgeVertices()[e][0]];
-    const Vec3& b = input.Points[topology.GetEdgeVertices()[e][1]];
-    const int pieces = std::max(1, static_cast<int>(std::ceil(Distance(a, b) / spacing)));
-    for (int k = 0; k <= pieces; ++k)
-    {
-      const double t = double(k) / pieces;
-      samples.push_back({ a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]) });
-    }
+    const std::array<int, 2>& ends = topology.GetEdgeVertices()[e];
+    AppendSegmentSamples(input.Points[ends[0]], input.Points[ends[1]], spacing, true, samples);
   }
   return samples;
 }

@@ -721,6 +721,10 @@ void HexSmoother::FitBoundary()
   const double quality = std::max(FitQuality, minimum);
   const std::vector<Quad> quads = BoundaryQuads(this->Mesh);
   const double edge = MeanQuadEdgeLength(this->Mesh, quads);
+  if (!(edge > 0.0))
+  {
+    return;
+  }
   std::vector<Vec3> samples = SurfaceSamples(this->Input, this->Topology, edge);
   std::vector<double> tolerances(samples.size(), FitTolerance * edge);
   const std::vector<int> creaseEdges = FeatureCreases(this->Input, this->Topology,
