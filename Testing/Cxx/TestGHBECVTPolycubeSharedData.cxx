@@ -11,7 +11,8 @@
 // reach; Filters.TestGHBECVTPolycube keeps a surface that needs it, the Y tubes subdivided twice). Then each model with noise of RMS half an edge length along its
 // normals: all six valid, at least four of them (as measured) only from a smoothed copy — the bust, eight and the
 // rocker arm at 10 λ|μ iterations, fertility at 270. The skeleton's branches by anatomy: the bunny's two ears,
-// homer's arms, legs and head. Skipped when the folder is absent.
+// homer's arms, legs and head; cheburashka valid on its own surface in the skeleton's frames. Skipped when the
+// folder is absent.
 #include "FilterTesting.h"
 #include "vtkGHBECVTPolycube.h"
 
@@ -173,6 +174,22 @@ int main(int argc, char* argv[])
       run.Value("NumberOfBranches"), run.Value("PolycubeValid"));
     CHECK_EQUAL(run.Value("NumberOfBranches"), 5);
     CHECK_EQUAL(run.Value("PolycubeValid"), 1);
+  }
+  // Cheburashka, whose stubby arms (2.1 radii long) and large ears are branches: valid on its own surface, in the
+  // skeleton's frames, with no smoothed copy (LabelSpace.cxx's BranchBlendRadii); its ears are arms.
+  if (std::ifstream(shared + "/cheburashka.obj"))
+  {
+    vtkNew<vtkTrivialProducer> cheburashka;
+    cheburashka->SetOutput(filtertesting::ReadSurface(shared + "/cheburashka.obj"));
+    const PolycubeRun run = RunPolycube(cheburashka);
+    std::printf("cheburashka.obj: %d arms of %d branches, valid %d, skeleton frames %d, smoothing %d, %.1f s\n",
+      run.Value("NumberOfArms"), run.Value("NumberOfBranches"), run.Value("PolycubeValid"),
+      run.Value("UsedCurveSkeleton"), run.Value("SmoothingIterations"), run.Seconds);
+    CHECK_EQUAL(run.Value("PolycubeValid"), 1);
+    CHECK_EQUAL(run.Value("UsedCurveSkeleton"), 1);
+    CHECK_EQUAL(run.Value("SmoothingIterations"), 0);
+    CHECK_EQUAL(run.Value("NumberOfBranches"), 5);
+    CHECK(run.Value("NumberOfArms") >= 2);
   }
   return testharness::Finish("TestGHBECVTPolycubeSharedData");
 }

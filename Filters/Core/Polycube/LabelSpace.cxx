@@ -273,6 +273,13 @@ std::vector<Eigen::Matrix3d> SkeletonLabelSpace(const TriangleMesh& mesh,
   return BlendAtJunctions(skeleton, chains, radius, labelSpace);
 }
 
+// A branch's label space turns from the body's to its own over this many of its radii beyond where it leaves the
+// body. One, not the two of a bridge chain's turn: a stubby limb (cheburashka's arms, 2.1 radii long) blended over
+// two radii kept the body's label space nearly to its tip, and cheburashka's own surface had no valid polycube (only
+// a copy smoothed by 30 λ|μ iterations did); blended over one it does, in the skeleton's frames, and the other models
+// with branches keep their validity and arms (random poses 0–8 of homer and cheburashka: the same 7 of 9 valid).
+constexpr double BranchBlendRadii = 1.0;
+
 std::vector<Eigen::Matrix3d> BodyAndBranchesLabelSpace(const TriangleMesh& mesh,
   const std::vector<int>& triangleSkeletonPoint, const SkeletonGraph& skeleton, const SkeletonFrames& frames,
   const std::vector<SkeletonLimb>& limbs, const Eigen::Matrix3d& body)
@@ -305,7 +312,7 @@ std::vector<Eigen::Matrix3d> BodyAndBranchesLabelSpace(const TriangleMesh& mesh,
     const Eigen::Matrix3d orientation =
       NearestCubeRotation(body * AlignedFrame(frames, points[start], angle).transpose());
     const Eigen::Quaterniond from(body);
-    const double blend = 2.0 * branch.Radius;
+    const double blend = BranchBlendRadii * branch.Radius;
     for (size_t i = start; i < points.size(); ++i)
     {
       const Eigen::Matrix3d arm = orientation * AlignedFrame(frames, points[i], angle);

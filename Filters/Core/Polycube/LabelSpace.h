@@ -52,7 +52,7 @@ std::vector<Eigen::Matrix3d> SkeletonLabelSpace(const TriangleMesh& mesh,
 /**
  * Label space of a body with branches (PolycubeArms.h: legs, ears, tails): `body` wherever the shape is not a
  * branch, and along each branch, beyond its base, its frames aligned with its flat sides and straightened, turned
- * by the cube rotation nearest the body where it leaves it and blended from the body over two of its radii.
+ * by the cube rotation nearest the body where it leaves it and blended from the body over one of its radii.
  * @param limbs SkeletonLimbs(skeleton, radius).
  */
 std::vector<Eigen::Matrix3d> BodyAndBranchesLabelSpace(const TriangleMesh& mesh,
