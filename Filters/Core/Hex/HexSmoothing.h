@@ -16,7 +16,7 @@
  * creases of a CAD tessellation, FeatureCreases) pull the vertices of the nearest boundary faces, each move kept when
  * no hex around it falls below min(its worst, max(0.4, the mesh's minimum)); then the interior climbs the mean
  * again. Measured (default cell size): the Hausdorff distance of the hepta from 4.30% to 1.78% of the diagonal, the
- * bunny's from 2.44% to 1.74%, the engine mount's from 1.24% to 0.69%, Data/cad_block.vtp's crease deviation from
+ * bunny's from 2.65% to 1.94%, the engine mount's from 1.24% to 0.69%, Data/cad_block.vtp's crease deviation from
  * 1.52% to 0.27%; mean scaled Jacobians within 0.02, minima never lower.
  *
  * Preconditions: `map` describes `mesh` (same vertices); the surface points are on `input`.
