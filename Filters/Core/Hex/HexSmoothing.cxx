@@ -49,8 +49,8 @@ constexpr int MeanRelaxStages = 1;
 constexpr int MaxMeanClimbSweeps = 20;
 constexpr double MeanClimbQuality = 0.999;
 constexpr double MinMeanClimbGain = 1e-3;
-// The boundary fitting (BoundaryFitting.h; the bunny's figures below on its polycube from before the branches'
-// blend over one radius, LabelSpace.cxx): rounds at most; an input sample farther than FitTolerance times the
+// The boundary fitting (BoundaryFitting.h; the figures below were measured without the crease samples, the bunny's
+// on its polycube from before the branches' blend over one radius, LabelSpace.cxx): rounds at most; an input sample farther than FitTolerance times the
 // mean boundary edge pulls (closer, the gap is mostly the chord of a bilinear face on a curved surface: pulling
 // from 0.05 edges gave the bunny a Hausdorff distance of 1.68% instead of 1.74% of the diagonal, for a mean scaled
 // Jacobian of 0.883 instead of 0.904); interior neighbours follow a boundary vertex by FitDrag of its move (without:
