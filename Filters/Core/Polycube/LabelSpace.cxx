@@ -277,7 +277,9 @@ std::vector<Eigen::Matrix3d> SkeletonLabelSpace(const TriangleMesh& mesh,
 // body. One, not the two of a bridge chain's turn: a stubby limb (cheburashka's arms, 2.1 radii long) blended over
 // two radii kept the body's label space nearly to its tip, and cheburashka's own surface had no valid polycube (only
 // a copy smoothed by 30 λ|μ iterations did); blended over one it does, in the skeleton's frames, and the other models
-// with branches keep their validity and arms (random poses 0–8 of homer and cheburashka: the same 7 of 9 valid).
+// with branches keep their validity and arms (random poses 0–8 of homer and cheburashka: the same 7 of 9 valid). A
+// narrow window, measured: over 0.75 radii too, over 0.5 or 1.5 only the smoothed copy again; homer's given pose
+// needs its fallback at each.
 constexpr double BranchBlendRadii = 1.0;
 
 std::vector<Eigen::Matrix3d> BodyAndBranchesLabelSpace(const TriangleMesh& mesh,
