@@ -1,4 +1,4 @@
-// vtkPolycubeHexMesher on the Data models: all-hex, conforming meshes with no inverted hex, a closed manifold
+// vtkPolycubeHexMesher on the Data models (the eared sphere, thin-featured, at the default cell size among them): all-hex, conforming meshes with no inverted hex, a closed manifold
 // boundary of the input's genus, scaled Jacobian ≥ 0.5, Hausdorff ≤ 1% of the diagonal, volume within 2%;
 // a CAD tessellation (a cylinder whose triangles span it); pillowing; ProjectToSurface off keeps the boundary where the mapping put it;
 // BoundaryFitting brings the boundary closer to a thin fin and a dumbbell without lowering the worst hex; field data against the cell data;
@@ -589,6 +589,8 @@ int main(int argc, char* argv[])
   TestModel(data, "y_tubes", 0, 0.015);
   TestModel(data, "torus", 1, 0.015);
   TestModel(data, "cad_block", 1, 0.03);
+  // A thin-featured model at the default cell size: the sphere's two ears (tubes of radius 0.08), arms of the polycube.
+  TestModel(data, "eared_sphere", 0, 0.03);
   TestSurfaceDistance(data);
   TestCreaseDeviation(data);
   TestCADCylinder();
