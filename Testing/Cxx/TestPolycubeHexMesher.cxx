@@ -1,5 +1,5 @@
-// vtkPolycubeHexMesher on the Data models (the eared sphere, thin-featured, at the default cell size among them): all-hex, conforming meshes with no inverted hex, a closed manifold
-// boundary of the input's genus, scaled Jacobian ≥ 0.5, Hausdorff ≤ 1% of the diagonal, volume within 2%;
+// vtkPolycubeHexMesher on the Data models (among them the eared sphere, thin-featured, at the default cell size):
+// all-hex, conforming meshes with no inverted hex, a closed manifold boundary of the input's genus, scaled Jacobian ≥ 0.5, Hausdorff ≤ 1% of the diagonal, volume within 2%;
 // a CAD tessellation (a cylinder whose triangles span it); pillowing; ProjectToSurface off keeps the boundary where the mapping put it;
 // BoundaryFitting brings the boundary closer to a thin fin and a dumbbell without lowering the worst hex; field data against the cell data;
 // the retry for a poor worst hex; determinism; progress; errors on what is not a valid polycube.
