@@ -73,7 +73,7 @@ void TestPulls()
   CHECK_EQUAL(quads.size(), std::size_t(6));
   CHECK_NEAR(MeanQuadEdgeLength(hex, quads), 1.0, 1e-15);
 
-  const BoundaryPulls above = FindBoundaryPulls(hex, quads, { { 0.5, 0.5, 1.3 } }, 0.1);
+  const BoundaryPulls above = FindBoundaryPulls(hex, quads, { { 0.5, 0.5, 1.3 } }, { 0.1 });
   CHECK_EQUAL(above.Misses, 1);
   CHECK_NEAR(above.Largest, 0.3, 1e-12);
   for (int v = 0; v < 8; ++v)
@@ -89,7 +89,7 @@ void TestPulls()
     }
   }
 
-  const BoundaryPulls within = FindBoundaryPulls(hex, quads, { { 0.5, 0.5, 1.05 } }, 0.1);
+  const BoundaryPulls within = FindBoundaryPulls(hex, quads, { { 0.5, 0.5, 1.05 } }, { 0.1 });
   CHECK_EQUAL(within.Misses, 0);
   CHECK_NEAR(within.Largest, 0.05, 1e-12);
   for (double w : within.Weight)
@@ -97,7 +97,7 @@ void TestPulls()
     CHECK_EQUAL(w, 0.0);
   }
 
-  const BoundaryPulls corner = FindBoundaryPulls(hex, quads, { { 1.2, 1.2, 1.2 } }, 0.1);
+  const BoundaryPulls corner = FindBoundaryPulls(hex, quads, { { 1.2, 1.2, 1.2 } }, { 0.1 });
   CHECK_EQUAL(corner.Misses, 1);
   CHECK_NEAR(corner.Largest, std::sqrt(3.0) * 0.2, 1e-12);
   for (int v = 0; v < 8; ++v)
@@ -129,10 +129,10 @@ void TestFeatureCreases()
   const std::vector<int> boxCreases = CreaseEdges(box, boxTopology, 30.0);
   // 4 cells along each of the 12 edges.
   CHECK_EQUAL(boxCreases.size(), std::size_t(48));
-  CHECK_EQUAL(FeatureCreases(box, boxTopology, boxCreases, 0.5).size(), std::size_t(48));
+  CHECK_EQUAL(FeatureCreases(box, boxTopology, 30.0, 0.5).size(), std::size_t(48));
   // The 12 edges are one connected set of crease edges, 24 long: all of it or nothing.
-  CHECK_EQUAL(FeatureCreases(box, boxTopology, boxCreases, 24.0).size(), std::size_t(48));
-  CHECK_EQUAL(FeatureCreases(box, boxTopology, boxCreases, 24.5).size(), std::size_t(0));
+  CHECK_EQUAL(FeatureCreases(box, boxTopology, 30.0, 24.0).size(), std::size_t(48));
+  CHECK_EQUAL(FeatureCreases(box, boxTopology, 30.0, 24.5).size(), std::size_t(0));
   const std::vector<Vec3> samples = EdgeSamples(box, boxTopology, boxCreases, 0.2);
   // Edges of 0.25, 0.5 and 0.75 in 2, 3 and 4 pieces: 16 of each, ends included.
   CHECK_EQUAL(samples.size(), std::size_t(16 * (3 + 4 + 5)));
@@ -141,7 +141,7 @@ void TestFeatureCreases()
   const MeshTopology sphereTopology(sphere);
   const std::vector<int> sphereCreases = CreaseEdges(sphere, sphereTopology, 30.0);
   CHECK_EQUAL(sphereCreases.size(), std::size_t(30));
-  CHECK_EQUAL(FeatureCreases(sphere, sphereTopology, sphereCreases, 0.0).size(), std::size_t(0));
+  CHECK_EQUAL(FeatureCreases(sphere, sphereTopology, 30.0, 0.0).size(), std::size_t(0));
 }
 } // namespace
 

@@ -70,12 +70,6 @@ std::vector<Vec3> EdgeSamples(
   return samples;
 }
 
-BoundaryPulls FindBoundaryPulls(
-  const HexMesh& mesh, const std::vector<Quad>& quads, const std::vector<Vec3>& samples, double tolerance)
-{
-  return FindBoundaryPulls(mesh, quads, samples, std::vector<double>(samples.size(), tolerance));
-}
-
 BoundaryPulls FindBoundaryPulls(const HexMesh& mesh, const std::vector<Quad>& quads, const std::vector<Vec3>& samples,
   const std::vector<double>& tolerances)
 {

@@ -48,11 +48,7 @@ std::vector<Vec3> SurfaceSamples(const TriangleMesh& input, const MeshTopology& 
 std::vector<Vec3> EdgeSamples(
   const TriangleMesh& input, const MeshTopology& topology, const std::vector<int>& edges, double spacing);
 
-/// The pulls of the input points farther than `tolerance` from the boundary faces.
-BoundaryPulls FindBoundaryPulls(
-  const HexMesh& mesh, const std::vector<Quad>& quads, const std::vector<Vec3>& samples, double tolerance);
-
-/// The same with a tolerance per sample.
+/// The pulls of the samples farther than their tolerance (one per sample) from the boundary faces.
 BoundaryPulls FindBoundaryPulls(const HexMesh& mesh, const std::vector<Quad>& quads, const std::vector<Vec3>& samples,
   const std::vector<double>& tolerances);
 

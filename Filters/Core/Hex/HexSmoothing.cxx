@@ -49,13 +49,14 @@ constexpr int MeanRelaxStages = 1;
 constexpr int MaxMeanClimbSweeps = 20;
 constexpr double MeanClimbQuality = 0.999;
 constexpr double MinMeanClimbGain = 1e-3;
-// The boundary fitting (BoundaryFitting.h; the figures below were measured without the crease samples, the bunny's
-// on its polycube from before the branches' blend over one radius, LabelSpace.cxx): rounds at most; an input sample farther than FitTolerance times the
-// mean boundary edge pulls (closer, the gap is mostly the chord of a bilinear face on a curved surface: pulling
-// from 0.05 edges gave the bunny a Hausdorff distance of 1.68% instead of 1.74% of the diagonal, for a mean scaled
-// Jacobian of 0.883 instead of 0.904); interior neighbours follow a boundary vertex by FitDrag of its move (without:
-// the hepta at 2.03% instead of 1.72%, the bunny at 2.09%); a move is kept when the worst hex around every moved
-// vertex stays at least min(before, max(FitQuality, the mesh's minimum)): the fitting never lowers the minimum.
+// The boundary fitting (BoundaryFitting.h; the figures below were measured without the crease samples, the bunny's on
+// its polycube from before the branches' blend over one radius, LabelSpace.cxx): rounds at most; an input sample
+// farther than FitTolerance times the mean boundary edge pulls (closer, the gap is mostly the chord of a bilinear face
+// on a curved surface: pulling from 0.05 edges gave the bunny a Hausdorff distance of 1.68% instead of 1.74% of the
+// diagonal, for a mean scaled Jacobian of 0.883 instead of 0.904); interior neighbours follow a boundary vertex by
+// FitDrag of its move (without: the hepta at 2.03% instead of 1.72%, the bunny at 2.09%); a move is kept when the worst
+// hex around every moved vertex stays at least min(before, max(FitQuality, the mesh's minimum)): the fitting never
+// lowers the minimum.
 constexpr int MaxFitRounds = 20;
 constexpr double FitTolerance = 0.3;
 constexpr double FitDrag = 0.6;
@@ -714,7 +715,8 @@ bool HexSmoother::FitMove(int v, const Vec3& pull, double quality)
 void HexSmoother::FitBoundary()
 {
   double minimum = 0.0;
-  if (!this->Parameters.FitBoundary || !this->Parameters.ProjectToSurface || CountInvertedHexes(this->Mesh, &minimum) > 0)
+  if (!this->Parameters.FitBoundary || !this->Parameters.ProjectToSurface ||
+    CountInvertedHexes(this->Mesh, &minimum) > 0)
   {
     return;
   }
@@ -728,8 +730,8 @@ void HexSmoother::FitBoundary()
   }
   std::vector<Vec3> samples = SurfaceSamples(this->Input, this->Topology, edge);
   std::vector<double> tolerances(samples.size(), FitTolerance * edge);
-  const std::vector<int> creaseEdges = FeatureCreases(this->Input, this->Topology,
-    CreaseEdges(this->Input, this->Topology, CreaseAngle), MinimumCreaseLength * edge);
+  const std::vector<int> creaseEdges =
+    FeatureCreases(this->Input, this->Topology, CreaseAngle, MinimumCreaseLength * edge);
   const std::vector<Vec3> creases = EdgeSamples(this->Input, this->Topology, creaseEdges, CreaseSpacing * edge);
   samples.insert(samples.end(), creases.begin(), creases.end());
   tolerances.resize(samples.size(), CreaseFitTolerance * edge);

@@ -111,50 +111,67 @@ std::vector<Tensor2> SecondFundamentalForms(const TriangleMesh& mesh, const std:
   return forms;
 }
 
-std::vector<int> CreaseEdges(const TriangleMesh& mesh, const MeshTopology& topology, double degrees)
+namespace
+{
+constexpr double DegreesToRadians = 3.14159265358979323846 / 180.0;
+
+// Per edge, the cosine of the angle between its two triangles' normals (1 where it has not exactly two).
+std::vector<double> EdgeTurnCosines(const TriangleMesh& mesh, const MeshTopology& topology)
 {
   const std::vector<Vec3> normals = TriangleNormals(mesh);
-  const double cosine = std::cos(degrees * 3.14159265358979323846 / 180.0);
   const CompressedRows& edgeTriangles = topology.GetEdgeTriangles();
-  std::vector<int> creases;
+  std::vector<double> cosines(topology.NumberOfEdges(), 1.0);
   for (int e = 0; e < topology.NumberOfEdges(); ++e)
   {
-    if (edgeTriangles.RowSize(e) != 2)
+    if (edgeTriangles.RowSize(e) == 2)
     {
-      continue;
+      const Vec3& n1 = normals[edgeTriangles.RowBegin(e)[0]];
+      const Vec3& n2 = normals[edgeTriangles.RowBegin(e)[1]];
+      cosines[e] = n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2];
     }
-    const Vec3& n1 = normals[edgeTriangles.RowBegin(e)[0]];
-    const Vec3& n2 = normals[edgeTriangles.RowBegin(e)[1]];
-    if (n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2] < cosine)
+  }
+  return cosines;
+}
+
+std::vector<int> EdgesTurningBeyond(const std::vector<double>& cosines, double degrees)
+{
+  const double cosine = std::cos(degrees * DegreesToRadians);
+  std::vector<int> creases;
+  for (int e = 0; e < static_cast<int>(cosines.size()); ++e)
+  {
+    if (cosines[e] < cosine)
     {
       creases.push_back(e);
     }
   }
   return creases;
 }
+} // namespace
+
+std::vector<int> CreaseEdges(const TriangleMesh& mesh, const MeshTopology& topology, double degrees)
+{
+  return EdgesTurningBeyond(EdgeTurnCosines(mesh, topology), degrees);
+}
 
 std::vector<int> FeatureCreases(
-  const TriangleMesh& mesh, const MeshTopology& topology, const std::vector<int>& creaseEdges, double minimumLength)
+  const TriangleMesh& mesh, const MeshTopology& topology, double degrees, double minimumLength)
 {
+  const std::vector<double> cosines = EdgeTurnCosines(mesh, topology);
+  const std::vector<int> creaseEdges = EdgesTurningBeyond(cosines, degrees);
   UnionFind sets(mesh.NumberOfPoints());
   for (int e : creaseEdges)
   {
     sets.Join(topology.GetEdgeVertices()[e][0], topology.GetEdgeVertices()[e][1]);
   }
   // Triangles coplanar with one of their edge neighbours.
-  const std::vector<Vec3> normals = TriangleNormals(mesh);
-  const double coplanar = std::cos(1.0 * 3.14159265358979323846 / 180.0);
+  const double coplanar = std::cos(1.0 * DegreesToRadians);
   const CompressedRows& edgeTriangles = topology.GetEdgeTriangles();
   std::vector<char> planar(mesh.NumberOfTriangles(), 0);
   for (int e = 0; e < topology.NumberOfEdges(); ++e)
   {
-    if (edgeTriangles.RowSize(e) == 2)
+    if (edgeTriangles.RowSize(e) == 2 && cosines[e] > coplanar)
     {
-      const int a = edgeTriangles.RowBegin(e)[0], b = edgeTriangles.RowBegin(e)[1];
-      if (normals[a][0] * normals[b][0] + normals[a][1] * normals[b][1] + normals[a][2] * normals[b][2] > coplanar)
-      {
-        planar[a] = planar[b] = 1;
-      }
+      planar[edgeTriangles.RowBegin(e)[0]] = planar[edgeTriangles.RowBegin(e)[1]] = 1;
     }
   }
   std::vector<double> length(mesh.NumberOfPoints(), 0.0);

@@ -31,15 +31,15 @@ std::vector<Vec3> VertexNormals(const TriangleMesh& mesh);
 std::vector<int> CreaseEdges(const TriangleMesh& mesh, const MeshTopology& topology, double degrees);
 
 /**
- * The crease edges that belong to sharp features of a CAD tessellation: connected sets of crease edges (sharing
- * vertices) at least `minimumLength` long in all, at least half of whose edges have a triangle beside them that is
- * coplanar (within 1°) with another of its neighbours: a CAD part's faces are tessellated in planar pieces (flat
- * faces, and the planar quads of cylinders and fillets), where an organic or scanned surface's sharp edges are noise
- * between triangles that are all bent (measured: 22% of the bunny's, 35% of cheburashka's crease edges have such a
- * triangle, 96% of the engine mount's, all of the hepta's and of Data/cad_block.vtp's).
+ * The crease edges (CreaseEdges at `degrees`) that belong to sharp features of a CAD tessellation: connected sets of
+ * crease edges (sharing vertices) at least `minimumLength` long in all, at least half of whose edges have a triangle
+ * beside them that is coplanar (within 1°) with another of its neighbours: a CAD part's faces are tessellated in planar
+ * pieces (flat faces, and the planar quads of cylinders and fillets), where an organic or scanned surface's sharp edges
+ * are noise between triangles that are all bent (measured: 22% of the bunny's, 35% of cheburashka's crease edges have
+ * such a triangle, 96% of the engine mount's, all of the hepta's and of Data/cad_block.vtp's).
  */
 std::vector<int> FeatureCreases(
-  const TriangleMesh& mesh, const MeshTopology& topology, const std::vector<int>& creaseEdges, double minimumLength);
+  const TriangleMesh& mesh, const MeshTopology& topology, double degrees, double minimumLength);
 
 /// A triangle's orthonormal frame: U along the edge from vertex 0 to vertex 1, V = N × U.
 struct TriangleFrame
