@@ -15,6 +15,7 @@ include(CTest)
 
 option(POLYCUBEHEX_BUILD_PARAVIEW_PLUGIN
   "Build the ParaView 5.11 plugin (its own build tree) instead of the VTK 9.1 module and Python package" OFF)
+option(POLYCUBEHEX_WRAP_PYTHON "Build the Python package and command (and their tests) in the VTK tree" ON)
 set(POLYCUBEHEX_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data")
 set(POLYCUBEHEX_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
   CACHE PATH "Real test surfaces with published figures; tests that need them skip when absent")
@@ -60,7 +61,9 @@ else()
   # find_package(PolycubeHex) from this build tree: -DPolycubeHex_DIR=build/vtk/lib/cmake/PolycubeHex.
   configure_file(cmake/PolycubeHexConfig.cmake.in
     "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/PolycubeHex/PolycubeHexConfig.cmake" @ONLY)
-  add_subdirectory(Wrapping)
+  if(POLYCUBEHEX_WRAP_PYTHON)
+    add_subdirectory(Wrapping)
+  endif()
   if(BUILD_TESTING)
     add_subdirectory(Testing)
   endif()

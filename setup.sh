@@ -3,6 +3,8 @@
 #   ./setup.sh run    install, build both trees, run the main job on an embedded model (Data/parabola.vtp)
 #   ./setup.sh test   install, build both trees, run every test of both flavours under one Xvfb
 #   ./setup.sh build  install and build only
+#   ./setup.sh asan   install, build build/asan (the VTK tree's C++ under AddressSanitizer and
+#                     UndefinedBehaviorSanitizer) and run its core and filter tests; any report fails a test
 # Build trees: build/vtk (system VTK 9.1: library, Python package, command, tests) and build/paraview
 # (ParaView 5.11 plugin and its pvbatch tests).
 set -euo pipefail
@@ -10,7 +12,7 @@ cd "$(dirname "$0")"
 
 PACKAGES=(
   cmake g++ make
-  libvtk9-dev python3-vtk9 python3-numpy libeigen3-dev libspectra-dev libcgal-dev
+  libvtk9-dev python3-vtk9 python3-numpy python3-meshio libeigen3-dev libspectra-dev libcgal-dev
   paraview paraview-dev
   xvfb xauth libgl1-mesa-dri
 )
@@ -71,10 +73,17 @@ run_tests() {
   [ "$failed" -eq 0 ]
 }
 
+run_sanitized_tests() {
+  cmake --preset asan > build/configure-asan.log || { cat build/configure-asan.log; exit 1; }
+  cmake --build --preset asan
+  ctest --preset asan
+}
+
 mkdir -p build
 case "${1:-}" in
   run) install_dependencies; build; run_main_job ;;
   test) install_dependencies; build; run_tests ;;
   build) install_dependencies; build ;;
-  *) echo "usage: $0 run|test|build" >&2; exit 2 ;;
+  asan) install_dependencies; run_sanitized_tests ;;
+  *) echo "usage: $0 run|test|build|asan" >&2; exit 2 ;;
 esac

@@ -25,6 +25,7 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 
+#include <cmath>
 #include <exception>
 
 vtkStandardNewMacro(vtkGHBECVTPolycube);
@@ -63,6 +64,14 @@ std::string ReadSkeleton(vtkPolyData* skeleton, polycubehex::SkeletonGraph& grap
   frames.U.resize(n);
   frames.V.resize(n);
   radius.resize(n);
+  for (vtkDataArray* a : { arrays[0], arrays[1], arrays[2], radii })
+  {
+    if (a->GetNumberOfTuples() != n)
+    {
+      return std::string("its point array ") + a->GetName() + " has " + std::to_string(a->GetNumberOfTuples()) +
+        " tuples for " + std::to_string(n) + " points";
+    }
+  }
   for (vtkIdType i = 0; i < n; ++i)
   {
     radius[i] = radii->GetTuple1(i);
@@ -70,6 +79,15 @@ std::string ReadSkeleton(vtkPolyData* skeleton, polycubehex::SkeletonGraph& grap
     arrays[0]->GetTuple(i, frames.Tangent[i].data());
     arrays[1]->GetTuple(i, frames.U[i].data());
     arrays[2]->GetTuple(i, frames.V[i].data());
+    double sum = radius[i];
+    for (int c = 0; c < 3; ++c)
+    {
+      sum += graph.Points[i][c] + frames.Tangent[i][c] + frames.U[i][c] + frames.V[i][c];
+    }
+    if (!std::isfinite(sum))
+    {
+      return "point " + std::to_string(i) + " has a non-finite coordinate, radius or frame";
+    }
   }
   vtkNew<vtkIdList> ids;
   vtkCellArray* lines = skeleton->GetLines();
@@ -78,8 +96,13 @@ std::string ReadSkeleton(vtkPolyData* skeleton, polycubehex::SkeletonGraph& grap
     lines->GetCellAtId(c, ids);
     for (vtkIdType k = 0; k + 1 < ids->GetNumberOfIds(); ++k)
     {
-      const int a = static_cast<int>(ids->GetId(k)), b = static_cast<int>(ids->GetId(k + 1));
-      graph.Edges.push_back({ std::min(a, b), std::max(a, b) });
+      const vtkIdType a = ids->GetId(k), b = ids->GetId(k + 1);
+      if (a < 0 || b < 0 || a >= n || b >= n)
+      {
+        return "line " + std::to_string(c) + " refers to point " + std::to_string(a < 0 || a >= n ? a : b) +
+          " of " + std::to_string(n);
+      }
+      graph.Edges.push_back({ static_cast<int>(std::min(a, b)), static_cast<int>(std::max(a, b)) });
     }
   }
   return "";

@@ -28,6 +28,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <new>
 
 vtkStandardNewMacro(vtkPolycubeHexMesher);
 
@@ -216,7 +217,9 @@ int vtkPolycubeHexMesher::RequestData(
   vtkDataArray* valid = input->GetFieldData()->GetArray("PolycubeValid");
   vtkDataArray* coordinates = input->GetPointData()->GetArray("PolycubeCoordinates");
   vtkDataArray* labelArray = surface.Cells->GetCellData()->GetArray("PolycubeLabel");
-  if (!valid || !coordinates || coordinates->GetNumberOfComponents() != 3 || !labelArray)
+  if (!valid || valid->GetNumberOfTuples() < 1 || !coordinates || coordinates->GetNumberOfComponents() != 3 ||
+    coordinates->GetNumberOfTuples() != input->GetNumberOfPoints() || !labelArray ||
+    labelArray->GetNumberOfComponents() != 1)
   {
     vtkErrorMacro("The input is not a polycube: it needs field data PolycubeValid, point data PolycubeCoordinates "
                   "(3 components) and cell data PolycubeLabel; connect output 0 of vtkGHBECVTPolycube.");
@@ -241,6 +244,11 @@ int vtkPolycubeHexMesher::RequestData(
   for (int v = 0; v < mesh.NumberOfPoints(); ++v)
   {
     coordinates->GetTuple(surface.SourcePoint[v], polycube[v].data());
+    if (!std::isfinite(polycube[v][0] + polycube[v][1] + polycube[v][2]))
+    {
+      vtkErrorMacro("PolycubeCoordinates of point " << surface.SourcePoint[v] << " are not finite.");
+      return 0;
+    }
   }
   std::vector<int> labels(mesh.NumberOfTriangles());
   for (int t = 0; t < mesh.NumberOfTriangles(); ++t)
@@ -264,14 +272,40 @@ int vtkPolycubeHexMesher::RequestData(
     parameters.CellSize = this->CellSize * polycubehex::BoundingBoxDiagonal(polycube);
   }
   parameters.AcceptableScaledJacobian = this->AcceptableScaledJacobian;
+  parameters.MaximumCells = this->MaximumNumberOfCells;
   parameters.Pillowing = this->Pillowing;
   parameters.Smoothing.SmoothingIterations = this->SmoothingIterations;
   parameters.Smoothing.OptimizationIterations = this->OptimizationIterations;
   parameters.Smoothing.ProjectToSurface = this->ProjectToSurface;
   parameters.Smoothing.FitBoundary = this->BoundaryFitting;
   this->UpdateProgress(0.05);
-  const polycubehex::HexMesherResult result = polycubehex::MeshPolycube(
-    mesh, polycube, labels, parameters, [this](double f) { this->UpdateProgress(0.05 + 0.85 * f); });
+  polycubehex::HexMesherResult result;
+  try
+  {
+    result = polycubehex::MeshPolycube(
+      mesh, polycube, labels, parameters, [this](double f) { this->UpdateProgress(0.05 + 0.85 * f); });
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro("Hex meshing ran out of memory; try a larger CellSize or a smaller MaximumNumberOfCells.");
+    return 0;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Hex meshing failed: " << e.what());
+    return 0;
+  }
+  if (result.EstimatedCells > 0.0)
+  {
+    // Cells grow with the cube of 1 / h: this h fits (TargetNumberOfCells is the maximum, then).
+    const double fitting = 1.01 * parameters.CellSize * std::cbrt(result.EstimatedCells / parameters.MaximumCells) /
+      polycubehex::BoundingBoxDiagonal(polycube);
+    vtkErrorMacro("Hex meshing refused: the grid would hold about "
+      << static_cast<long long>(result.EstimatedCells) << " cells, more than MaximumNumberOfCells ("
+      << this->MaximumNumberOfCells << "); a CellSize of " << fitting << " or more (TargetNumberOfCells of "
+      << this->MaximumNumberOfCells << " or fewer) would fit.");
+    return 0;
+  }
   if (!result.Error.empty())
   {
     vtkErrorMacro("Hex meshing failed at " << result.Error << ".");
@@ -319,6 +353,7 @@ void vtkPolycubeHexMesher::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "CellSize: " << this->CellSize << "\n";
   os << indent << "TargetNumberOfCells: " << this->TargetNumberOfCells << "\n";
+  os << indent << "MaximumNumberOfCells: " << this->MaximumNumberOfCells << "\n";
   os << indent << "AcceptableScaledJacobian: " << this->AcceptableScaledJacobian << "\n";
   os << indent << "Pillowing: " << (this->Pillowing ? "On" : "Off") << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";

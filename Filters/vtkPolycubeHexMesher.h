@@ -63,6 +63,16 @@ public:
 
   ///@{
   /**
+   * The largest grid made, in cells (before pillowing). A CellSize or TargetNumberOfCells that would give more is
+   * refused with an error naming the cell size that would fit, and the output is empty; retries with smaller cells
+   * stop before it. A hex takes about 1 KiB through the meshing, so the default, 20 million, stays within 24 GiB.
+   */
+  vtkSetClampMacro(MaximumNumberOfCells, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MaximumNumberOfCells, int);
+  ///@}
+
+  ///@{
+  /**
    * A grid with no inverted hex is tried again with smaller cells (see CellSize in the output's field data)
    * while its worst hex's scaled Jacobian is below this. 0: only inverted hexes cause a retry. Default 0.1.
    */
@@ -125,6 +135,7 @@ protected:
 
   double CellSize = 0.03;
   int TargetNumberOfCells = 0;
+  int MaximumNumberOfCells = 20000000;
   double AcceptableScaledJacobian = 0.1;
   bool Pillowing = true;
   int SmoothingIterations = 30;

@@ -42,6 +42,14 @@
           and Cell Size is ignored.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="MaximumNumberOfCells" command="SetMaximumNumberOfCells" number_of_elements="1" default_values="20000000">
+        <IntRangeDomain name="range" min="1"/>
+        <Documentation>
+          The largest grid made, in cells (before pillowing). A Cell Size or Target Number Of Cells that would
+          give more is refused with an error naming the cell size that would fit, and the output is empty. A hex
+          takes about 1 KiB through the meshing: the default, 20 million, stays within 24 GiB.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="AcceptableScaledJacobian" command="SetAcceptableScaledJacobian" number_of_elements="1" default_values="0.1">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>
@@ -93,6 +101,7 @@
       <PropertyGroup label="Grid">
         <Property name="CellSize"/>
         <Property name="TargetNumberOfCells"/>
+        <Property name="MaximumNumberOfCells"/>
         <Property name="AcceptableScaledJacobian"/>
         <Property name="Pillowing"/>
       </PropertyGroup>

@@ -1,4 +1,6 @@
 add_subdirectory(Core)
 add_subdirectory(Cxx)
-add_subdirectory(Python)
+if(POLYCUBEHEX_WRAP_PYTHON)
+  add_subdirectory(Python)
+endif()
 add_subdirectory(Benchmark)

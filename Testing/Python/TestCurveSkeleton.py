@@ -12,6 +12,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
 from vtkmodules.vtkFiltersSources import vtkSphereSource
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 import polycubehex
 
@@ -100,7 +101,10 @@ class PolycubehexCommand(unittest.TestCase):
             self.assertIn("1 cycles", result.stdout)
             self.assertTrue(os.path.isfile(prefix + "_skeleton.vtp"))
             self.assertTrue(os.path.isfile(prefix + "_surface.vtp"))
-            graph = polycubehex.io.read_surface(prefix + "_skeleton.vtp")
+            reader = vtkXMLPolyDataReader()
+            reader.SetFileName(prefix + "_skeleton.vtp")
+            reader.Update()
+            graph = reader.GetOutput()
             self.assertEqual(graph.GetNumberOfLines() - graph.GetNumberOfPoints() + 1, 1)
 
     def test_bad_input(self):

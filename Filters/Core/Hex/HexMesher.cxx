@@ -5,12 +5,26 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace polycubehex
 {
 
 namespace
 {
+/// Sets result's error and EstimatedCells when a grid of `cells` cells is past the maximum.
+bool RefuseTooManyCells(double cells, const HexMesherParameters& parameters, HexMesherResult& result)
+{
+  if (cells <= parameters.MaximumCells)
+  {
+    return false;
+  }
+  result.EstimatedCells = cells;
+  result.Error = "grid: it would hold about " + std::to_string(static_cast<long long>(cells)) +
+    " cells, more than the maximum of " + std::to_string(static_cast<long long>(parameters.MaximumCells));
+  return true;
+}
+
 HexMesherResult MeshPolycubeOnce(const TriangleMesh& input, const std::vector<Vec3>& polycube,
   const std::vector<int>& labels, const HexMesherParameters& parameters, const ProgressCallback& progress)
 {
@@ -27,8 +41,13 @@ HexMesherResult MeshPolycubeOnce(const TriangleMesh& input, const std::vector<Ve
     result.Error = "quantization: the cell size must be positive";
     return result;
   }
-  const MeshTopology topology(input);
   const TriangleMesh surface{ polycube, input.Triangles };
+  // Before anything that grows with the grid: its cells are about the polycube's volume in cells.
+  if (RefuseTooManyCells(std::abs(SignedVolume(surface)) / std::pow(parameters.CellSize, 3), parameters, result))
+  {
+    return result;
+  }
+  const MeshTopology topology(input);
   result.Quantized = QuantizePolycube(surface, topology, labels, parameters.CellSize);
   if (result.Quantized.FlippedTriangles > 0)
   {
@@ -37,6 +56,11 @@ HexMesherResult MeshPolycubeOnce(const TriangleMesh& input, const std::vector<Ve
     return result;
   }
   const TriangleMesh lattice{ result.Quantized.Lattice, input.Triangles };
+  // Snapping gives every interval between two planes at least one cell: the lattice's volume is the exact count.
+  if (RefuseTooManyCells(std::abs(SignedVolume(lattice)), parameters, result))
+  {
+    return result;
+  }
   std::string error;
   HexMesh grid = FillPolycube(lattice, labels, error);
   if (!error.empty())
@@ -112,6 +136,11 @@ HexMesherResult MeshPolycube(const TriangleMesh& input, const std::vector<Vec3>&
     HexMesherResult result = MeshPolycubeOnce(
       input, polycube, labels, scaled, [&](double f) { ReportProgress(progress, from + span * f); });
     ++attempt;
+    if (!result.Error.empty() && result.EstimatedCells > 0.0 && attempt > 1)
+    {
+      --attempt; // not made; and smaller cells would only make larger grids
+      break;
+    }
     if (!result.Error.empty())
     {
       // Only a fold on the lattice gets smaller cells; when no grid is made, the first error is reported.

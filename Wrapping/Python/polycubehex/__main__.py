@@ -1,6 +1,6 @@
 """The polycubehex command: a closed triangle surface to an all-hex mesh.
 
-  polycubehex INPUT -o OUTPUT [--report REPORT.json] [--cell-size H | --cells N] [--no-pillowing]
+  polycubehex INPUT -o OUTPUT [--report REPORT.json] [--cell-size H | --cells N] [--max-cells N] [--no-pillowing]
               [--no-boundary-fitting] [--segmentation auto|always|never]
   polycubehex skeleton INPUT [-o PREFIX]
 
@@ -62,9 +62,10 @@ def skeleton_command(args):
         return 1
     graph = skeleton.GetOutput(0)
     prefix = args.output or os.path.splitext(os.path.basename(args.input))[0]
-    directory = os.path.dirname(prefix)
-    if directory:
-        os.makedirs(directory, exist_ok=True)
+    unwritable = output_path_error(prefix + "_skeleton.vtp")
+    if unwritable:
+        print(f"polycubehex: output: {unwritable}", file=sys.stderr)
+        return 2
     try:
         write_polydata(graph, prefix + "_skeleton.vtp")
         write_polydata(skeleton.GetOutput(1), prefix + "_surface.vtp")
@@ -103,19 +104,66 @@ def _stage_progress():
 def _write_report(path, report):
     if not path:
         return
-    directory = os.path.dirname(path)
-    if directory:
+    try:
+        with open(path, "w", encoding="utf-8") as f:
+            json.dump(report, f, indent=2)
+            f.write("\n")
+    except OSError as error:
+        print(f"polycubehex: report: {path}: could not be written ({error.strerror or error})", file=sys.stderr)
+
+
+def output_path_error(path):
+    """Why `path` cannot be written (its folder is created when missing), or None. Checked before the work."""
+    if os.path.isdir(path):
+        return f"{path}: is a folder"
+    directory = os.path.dirname(os.path.abspath(path))
+    ancestor = directory
+    while not os.path.exists(ancestor):
+        ancestor = os.path.dirname(ancestor)
+    if not os.path.isdir(ancestor):
+        return f"{path}: {ancestor} is a file, not a folder"
+    try:
         os.makedirs(directory, exist_ok=True)
-    with open(path, "w", encoding="utf-8") as f:
-        json.dump(report, f, indent=2)
-        f.write("\n")
+    except OSError as error:
+        return f"{path}: its folder cannot be made ({error.strerror or error}: {error.filename or directory})"
+    if not os.access(directory, os.W_OK):
+        return f"{path}: its folder {directory} is not writable"
+    return None
+
+
+MAXIMUM_INT = 2 ** 31 - 1
+
+
+def argument_error(args):
+    """What is out of range in the mesh command's arguments, or None."""
+    if not (0.0 < args.cell_size <= 1.0):  # also false for nan
+        return f"--cell-size {args.cell_size}: must be in (0, 1], a fraction of the polycube's diagonal"
+    if not (1 <= args.max_cells <= MAXIMUM_INT):
+        return f"--max-cells {args.max_cells}: must be in [1, {MAXIMUM_INT}]"
+    if not (0 <= args.cells <= args.max_cells):
+        return f"--cells {args.cells}: must be in [0, --max-cells = {args.max_cells}]"
+    return None
 
 
 def mesh_command(args):
     report = {"input": {"file": args.input}, "status": "failed"}
+    if args.report:
+        unwritable = output_path_error(args.report)
+        if unwritable:
+            print(f"polycubehex: report: {unwritable}", file=sys.stderr)
+            return 2
     extension = os.path.splitext(args.output)[1].lower()
-    if extension not in MESH_EXTENSIONS:
+    problem = argument_error(args)
+    if problem:
+        report["error"] = f"arguments: {problem}"
+    elif extension not in MESH_EXTENSIONS:
         report["error"] = f"output: unknown mesh extension '{extension}' (known: {', '.join(MESH_EXTENSIONS)})"
+    else:
+        unwritable = output_path_error(args.output) or (args.surface_distance and
+                                                         output_path_error(args.surface_distance))
+        if unwritable:
+            report["error"] = f"output: {unwritable}"
+    if report.get("error"):
         print(f"polycubehex: {report['error']}", file=sys.stderr)
         _write_report(args.report, report)
         return 2
@@ -127,7 +175,7 @@ def mesh_command(args):
         _write_report(args.report, report)
         return 2
     distances = vtkPolyData() if args.surface_distance else None
-    grid, report = mesh_surface(surface, cell_size=args.cell_size, target_cells=args.cells,
+    grid, report = mesh_surface(surface, cell_size=args.cell_size, target_cells=args.cells, max_cells=args.max_cells,
                                 pillowing=not args.no_pillowing, boundary_fitting=not args.no_boundary_fitting,
                                 segmentation=args.segmentation,
                                 progress=_stage_progress(), file_name=args.input, surface_distance=distances)
@@ -172,7 +220,31 @@ def mesh_command(args):
     return 0
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse, with its usage errors as the command's one line."""
+
+    def error(self, message):
+        print(f"polycubehex: arguments: {message} (see {self.prog} --help)", file=sys.stderr)
+        sys.exit(2)
+
+
 def main(argv=None):
+    """The command; whatever escapes it is one line on stderr and a non-zero exit code, never a traceback."""
+    try:
+        return _main(argv)
+    except KeyboardInterrupt:
+        print("polycubehex: interrupted", file=sys.stderr)
+        return 130
+    except MemoryError:
+        print("polycubehex: out of memory (try a larger --cell-size or a smaller --max-cells)", file=sys.stderr)
+        return 3
+    except Exception as error:  # a bug of ours: said in one line, with what to report
+        print(f"polycubehex: internal error: {type(error).__name__}: {error} (please report it with the input)",
+              file=sys.stderr)
+        return 3
+
+
+def _main(argv):
     argv = sys.argv[1:] if argv is None else list(argv)
     # The filters' own errors are observed and reported as one line; what VTK's executives print besides (the
     # failed request, dumped) stays out of the terminal.
@@ -180,12 +252,12 @@ def main(argv=None):
     vtkOutputWindow.SetInstance(vtkStringOutputWindow())
     summary = __doc__.split("\n\n")[0]
     if argv and argv[0] == "skeleton":
-        parser = argparse.ArgumentParser(prog="polycubehex skeleton",
+        parser = _Parser(prog="polycubehex skeleton",
                                          description="Curve skeleton with local frames of a closed surface.")
         parser.add_argument("input", help="closed triangle surface (.obj .off .stl .ply .vtp .vtk)")
         parser.add_argument("-o", "--output", help="output prefix (default: the input's name)")
         return skeleton_command(parser.parse_args(argv[1:]))
-    parser = argparse.ArgumentParser(prog="polycubehex", description=summary,
+    parser = _Parser(prog="polycubehex", description=summary,
                                      epilog="polycubehex skeleton INPUT [-o PREFIX]: the curve skeleton only.")
     parser.add_argument("input", help="closed triangle surface (.obj .off .stl .ply .vtp .vtk)")
     parser.add_argument("-o", "--output", required=True, help="hex mesh to write (.vtu, .vtk or .mesh)")
@@ -196,6 +268,9 @@ def main(argv=None):
     parser.add_argument("--cell-size", type=float, default=0.03,
                         help="grid cell edge relative to the polycube's bounding-box diagonal (default 0.03)")
     parser.add_argument("--cells", type=int, default=0, help="about this many grid cells instead of --cell-size")
+    parser.add_argument("--max-cells", type=int, default=20000000,
+                        help="refuse a grid of more cells than this, naming the cell size that fits (default 20 "
+                             "million, about 20 GiB)")
     parser.add_argument("--no-pillowing", action="store_true", help="no pillow layer along the boundary")
     parser.add_argument("--no-boundary-fitting", action="store_true",
                         help="leave the boundary where the smoothing put it (by default its vertices slide onto the "

@@ -1,63 +1,25 @@
 """Reading surfaces and writing surfaces and hex meshes by file extension, for the polycubehex command and scripts."""
 import os
 
-from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkCommonCore import vtkIdList
+from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
 from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
 from vtkmodules.vtkIOLegacy import vtkDataSetReader, vtkPolyDataWriter, vtkUnstructuredGridWriter
-from vtkmodules.vtkIOPLY import vtkPLYReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter, vtkXMLUnstructuredGridWriter
+
+from .filecheck import ReaderMessages, SurfaceFileError, check_obj, check_stl, check_surface, read_off, read_ply
 
 SURFACE_EXTENSIONS = (".obj", ".off", ".stl", ".ply", ".vtp", ".vtk")
 
 
-class SurfaceFileError(RuntimeError):
-    """A surface file that is missing, unreadable or of an unknown kind."""
-
-
-def _read_off(path):
-    """Object File Format (OFF): the header, counts, vertices, then polygons as 'n i0 ... in-1'."""
-    with open(path, encoding="utf-8", errors="replace") as f:
-        words = [w for line in f for w in line.split("#", 1)[0].split()]
-    if not words or not words[0].endswith("OFF"):
-        raise SurfaceFileError(f"{path}: not an OFF file (no OFF header)")
-    try:
-        position = 1
-        nv, nf = int(words[position]), int(words[position + 1])
-        position += 3
-        points = vtkPoints()
-        points.SetDataTypeToDouble()
-        for _ in range(nv):
-            points.InsertNextPoint(float(words[position]), float(words[position + 1]), float(words[position + 2]))
-            position += 3
-        polys = vtkCellArray()
-        for _ in range(nf):
-            n = int(words[position])
-            polys.InsertNextCell(n, [int(w) for w in words[position + 1:position + 1 + n]])
-            position += 1 + n
-    except (IndexError, ValueError) as error:
-        raise SurfaceFileError(f"{path}: truncated or malformed OFF file ({error})") from None
-    surface = vtkPolyData()
-    surface.SetPoints(points)
-    surface.SetPolys(polys)
-    return surface
-
-
-def read_surface(path):
-    """Reads a surface from .obj, .off, .stl, .ply, .vtp or .vtk (legacy; any dataset, its surface taken)."""
-    extension = os.path.splitext(path)[1].lower()
-    if extension not in SURFACE_EXTENSIONS:
-        raise SurfaceFileError(f"{path}: unknown surface extension '{extension}' "
-                               f"(known: {', '.join(SURFACE_EXTENSIONS)})")
-    if not os.path.isfile(path):
-        raise SurfaceFileError(f"{path}: no such file")
-    if extension == ".off":
-        return _read_off(path)
-    reader = {".obj": vtkOBJReader, ".stl": vtkSTLReader, ".ply": vtkPLYReader,
-              ".vtp": vtkXMLPolyDataReader, ".vtk": vtkDataSetReader}[extension]()
+def _read_with_vtk(path, reader):
+    """Runs a VTK reader; anything it reports while reading (error or warning) fails the read."""
     reader.SetFileName(path)
-    reader.Update()
+    with ReaderMessages() as messages:
+        reader.Update()
+    if messages.text():
+        raise SurfaceFileError(f"{path}: the VTK reader reported: {messages.text()[:300]}")
     output = reader.GetOutputDataObject(0)
     if output is None or output.GetNumberOfPoints() == 0:
         raise SurfaceFileError(f"{path}: could not be read, or holds no points")
@@ -68,6 +30,54 @@ def read_surface(path):
         output = geometry.GetOutput()
     surface = vtkPolyData()
     surface.ShallowCopy(output)
+    return surface
+
+
+def _read_stl(path):
+    kind, triangles = check_stl(path)
+    surface = _read_with_vtk(path, vtkSTLReader())
+    if surface.GetPolys().GetNumberOfCells() != triangles:
+        raise SurfaceFileError(f"{path}: the STL reader read {surface.GetPolys().GetNumberOfCells()} triangles "
+                               f"where the {kind} file holds {triangles}: the file is corrupted")
+    return surface
+
+
+def _read_obj(path):
+    vertices, faces = check_obj(path)
+    surface = _read_with_vtk(path, vtkOBJReader())
+    if surface.GetPolys().GetNumberOfCells() != faces:
+        raise SurfaceFileError(f"{path}: the OBJ reader read {surface.GetPolys().GetNumberOfCells()} faces where "
+                               f"the file holds {faces}")
+    return surface
+
+
+_READERS = {".obj": _read_obj, ".off": read_off, ".stl": _read_stl, ".ply": read_ply,
+            ".vtp": lambda path: _read_with_vtk(path, vtkXMLPolyDataReader()),
+            ".vtk": lambda path: _read_with_vtk(path, vtkDataSetReader())}
+
+
+def read_surface(path):
+    """Reads a surface from .obj, .off, .stl, .ply, .vtp or .vtk (legacy; any dataset, its surface taken).
+
+    Each file is checked before and after its reader (see filecheck): a truncated, corrupted or non-finite file
+    raises SurfaceFileError naming what is wrong; nothing is read silently altered."""
+    extension = os.path.splitext(path)[1].lower()
+    if extension not in SURFACE_EXTENSIONS:
+        raise SurfaceFileError(f"{path}: unknown surface extension '{extension}' "
+                               f"(known: {', '.join(SURFACE_EXTENSIONS)})")
+    if os.path.isdir(path):
+        raise SurfaceFileError(f"{path}: is a folder, not a file")
+    if not os.path.isfile(path):
+        raise SurfaceFileError(f"{path}: no such file")
+    if os.path.getsize(path) == 0:
+        raise SurfaceFileError(f"{path}: the file is empty")
+    try:
+        surface = _READERS[extension](path)
+    except OSError as error:
+        raise SurfaceFileError(f"{path}: could not be read ({error.strerror or error})") from None
+    except MemoryError:
+        raise SurfaceFileError(f"{path}: does not fit in memory") from None
+    check_surface(path, surface)
     return surface
 
 
@@ -114,7 +124,10 @@ def write_mesh(grid, path):
     extension = os.path.splitext(path)[1].lower()
     directory = os.path.dirname(path)
     if directory:
-        os.makedirs(directory, exist_ok=True)
+        try:
+            os.makedirs(directory, exist_ok=True)
+        except OSError as error:
+            raise SurfaceFileError(f"{path}: its folder cannot be made ({error.strerror or error})") from None
     if extension == ".mesh":
         try:
             _write_medit(grid, path)

@@ -78,10 +78,12 @@ def _bounding_box_diagonal(data):
 
 
 def mesh_surface(surface, cell_size=0.03, target_cells=0, pillowing=True, segmentation="auto", number_of_segments=8,
-                 progress=None, file_name=None, max_ring_area=0.1, surface_distance=None, boundary_fitting=True):
+                 progress=None, file_name=None, max_ring_area=0.1, surface_distance=None, boundary_fitting=True,
+                 max_cells=20000000):
     """Hex-meshes a closed triangle surface (vtkPolyData).
 
     cell_size: grid cell edge relative to the polycube's bounding-box diagonal (ignored when target_cells > 0).
+    max_cells: vtkPolycubeHexMesher's MaximumNumberOfCells (a larger grid is refused, with the cell size that fits).
     max_ring_area: vtkGHBECVTPolycube's MaximumRingArea (a CAD tessellation is refined above it; 1: never).
     segmentation: "auto" (SLO pre-segmentation only when the polycube without it is not valid), "always" or
     "never". boundary_fitting: vtkPolycubeHexMesher's BoundaryFitting (boundary vertices slide onto the tips, ears
@@ -151,6 +153,7 @@ def mesh_surface(surface, cell_size=0.03, target_cells=0, pillowing=True, segmen
         mesher.SetInputConnection(polycube.GetOutputPort(0))
         mesher.SetCellSize(cell_size)
         mesher.SetTargetNumberOfCells(target_cells)
+        mesher.SetMaximumNumberOfCells(max_cells)
         mesher.SetPillowing(pillowing)
         mesher.SetBoundaryFitting(boundary_fitting)
         stages["hex"]["seconds"] = _run(mesher, "hex", progress, report["warnings"])
