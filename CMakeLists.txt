@@ -46,7 +46,7 @@ else()
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersGeneral FiltersGeometry FiltersModeling
     FiltersSources
-    IOXML IOLegacy IOGeometry IOPLY InteractionStyle RenderingCore RenderingOpenGL2 TestingRendering
+    IOXML IOLegacy IOGeometry IOPLY InteractionStyle ParallelCore RenderingCore RenderingOpenGL2 TestingRendering
     Python WrappingPythonCore)
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
   set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")

@@ -4,8 +4,10 @@ set(classes
   vtkPolycubeHexMesher
   vtkSLOSegmentation)
 set(private_headers
+  vtkPolycubeHexParallel.h
   vtkPolycubeHexSurface.h)
 set(private_sources
+  vtkPolycubeHexParallel.cxx
   vtkPolycubeHexSurface.cxx)
 
 vtk_module_add_module(PolycubeHex::Filters

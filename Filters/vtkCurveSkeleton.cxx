@@ -2,9 +2,11 @@
 
 #include "Skeleton/MeanCurvatureSkeleton.h"
 #include "Skeleton/SkeletonFrames.h"
+#include "vtkPolycubeHexParallel.h"
 #include "vtkPolycubeHexSurface.h"
 
 #include <vtkCellArray.h>
+#include <vtkMultiProcessController.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -20,16 +22,29 @@
 #include <exception>
 
 vtkStandardNewMacro(vtkCurveSkeleton);
+vtkCxxSetObjectMacro(vtkCurveSkeleton, Controller, vtkMultiProcessController);
 
 vtkCurveSkeleton::vtkCurveSkeleton()
 {
+  this->SetController(vtkMultiProcessController::GetGlobalController());
   this->SetNumberOfOutputPorts(2);
+}
+
+vtkCurveSkeleton::~vtkCurveSkeleton()
+{
+  this->SetController(nullptr);
 }
 
 int vtkCurveSkeleton::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  // On several ranks, rank 0 computes on the whole surface (vtkPolycubeHexParallel.h); first, before any return.
+  const vtkSmartPointer<vtkPolyData> input =
+    polycubehex::GatherOnFirstRank(this->Controller, vtkPolyData::GetData(inputVector[0], 0));
+  if (!input)
+  {
+    return 1; // another rank computes; this one's outputs stay empty
+  }
   vtkPolyData* skeletonOutput = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* surfaceOutput = vtkPolyData::GetData(outputVector, 1);
 

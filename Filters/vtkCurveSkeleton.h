@@ -30,6 +30,8 @@
 #include "PolycubeHexFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+class vtkMultiProcessController;
+
 class POLYCUBEHEXFILTERS_EXPORT vtkCurveSkeleton : public vtkPolyDataAlgorithm
 {
 public:
@@ -125,9 +127,19 @@ public:
   vtkGetMacro(TangentSmoothing, int);
   ///@}
 
+  ///@{
+  /**
+   * The processes the input is spread over; default: the global controller (ParaView's or mpiexec's ranks). With
+   * several, rank 0 computes on every rank's piece put together and the other ranks' outputs stay empty, without
+   * error (vtkPolycubeHexParallel.h). nullptr: this process alone.
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkCurveSkeleton();
-  ~vtkCurveSkeleton() override = default;
+  ~vtkCurveSkeleton() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -141,6 +153,8 @@ protected:
   double PruneFactor = 1.5;
   bool RefineCorrespondence = true;
   int TangentSmoothing = 2;
+
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkCurveSkeleton(const vtkCurveSkeleton&) = delete;

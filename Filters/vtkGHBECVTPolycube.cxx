@@ -6,9 +6,11 @@
 #include "Skeleton/SkeletonFrames.h"
 #include "Skeleton/SkeletonGraph.h"
 #include "vtkCurveSkeleton.h"
+#include "vtkPolycubeHexParallel.h"
 #include "vtkPolycubeHexSurface.h"
 
 #include <vtkCellArray.h>
+#include <vtkMultiProcessController.h>
 #include <vtkCellData.h>
 #include <vtkCharArray.h>
 #include <vtkDataArray.h>
@@ -29,6 +31,7 @@
 #include <exception>
 
 vtkStandardNewMacro(vtkGHBECVTPolycube);
+vtkCxxSetObjectMacro(vtkGHBECVTPolycube, Controller, vtkMultiProcessController);
 
 namespace
 {
@@ -112,8 +115,14 @@ std::string ReadSkeleton(vtkPolyData* skeleton, polycubehex::SkeletonGraph& grap
 
 vtkGHBECVTPolycube::vtkGHBECVTPolycube()
 {
+  this->SetController(vtkMultiProcessController::GetGlobalController());
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
+}
+
+vtkGHBECVTPolycube::~vtkGHBECVTPolycube()
+{
+  this->SetController(nullptr);
 }
 
 int vtkGHBECVTPolycube::FillInputPortInformation(int port, vtkInformation* info)
@@ -151,6 +160,7 @@ bool ReadSkeletonInput(vtkGHBECVTPolycube* self, vtkPolyData* input, vtkPolyData
     vtkNew<vtkPolyData> clean;
     polycubehex::BuildSurfaceOutput(input, surface, clean);
     vtkNew<vtkCurveSkeleton> skeletonizer;
+    skeletonizer->SetController(nullptr); // this rank alone: the surface is already whole here
     skeletonizer->SetInputData(clean);
     skeletonizer->Update();
     skeleton = skeletonizer->GetOutput(0);
@@ -273,8 +283,17 @@ void AddPolycubeArrays(const polycubehex::PolycubeResult& result, bool usedSkele
 int vtkGHBECVTPolycube::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* skeletonInput = vtkPolyData::GetData(inputVector[1], 0);
+  // On several ranks, rank 0 computes on the whole surface and skeleton (vtkPolycubeHexParallel.h); first, before
+  // any return, and on every rank alike (whether port 1 is connected is the same on all).
+  const vtkSmartPointer<vtkPolyData> input =
+    polycubehex::GatherOnFirstRank(this->Controller, vtkPolyData::GetData(inputVector[0], 0));
+  const vtkSmartPointer<vtkPolyData> skeletonInput = this->GetNumberOfInputConnections(1) > 0
+    ? polycubehex::GatherOnFirstRank(this->Controller, vtkPolyData::GetData(inputVector[1], 0))
+    : nullptr;
+  if (!input)
+  {
+    return 1; // another rank computes; this one's outputs stay empty
+  }
   vtkPolyData* labeled = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* polycube = vtkPolyData::GetData(outputVector, 1);
 

@@ -60,6 +60,8 @@
 #include "PolycubeHexFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+class vtkMultiProcessController;
+
 class POLYCUBEHEXFILTERS_EXPORT vtkGHBECVTPolycube : public vtkPolyDataAlgorithm
 {
 public:
@@ -162,9 +164,19 @@ public:
   vtkGetMacro(MaximumRingArea, double);
   ///@}
 
+  ///@{
+  /**
+   * The processes the input is spread over; default: the global controller (ParaView's or mpiexec's ranks). With
+   * several, rank 0 computes on every rank's piece put together and the other ranks' outputs stay empty, without
+   * error (vtkPolycubeHexParallel.h). nullptr: this process alone.
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkGHBECVTPolycube();
-  ~vtkGHBECVTPolycube() override = default;
+  ~vtkGHBECVTPolycube() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -180,6 +192,8 @@ protected:
   int SearchReach = 1;
   int SmoothingIterations = 0;
   double MaximumRingArea = 0.1;
+
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkGHBECVTPolycube(const vtkGHBECVTPolycube&) = delete;

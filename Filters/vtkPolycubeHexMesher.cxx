@@ -2,9 +2,11 @@
 
 #include "Hex/HexMesher.h"
 #include "Mesh/Curvature.h"
+#include "vtkPolycubeHexParallel.h"
 #include "vtkPolycubeHexSurface.h"
 
 #include <vtkCellArray.h>
+#include <vtkMultiProcessController.h>
 #include <vtkCellData.h>
 #include <vtkCellLocator.h>
 #include <vtkIdList.h>
@@ -31,6 +33,7 @@
 #include <new>
 
 vtkStandardNewMacro(vtkPolycubeHexMesher);
+vtkCxxSetObjectMacro(vtkPolycubeHexMesher, Controller, vtkMultiProcessController);
 
 namespace
 {
@@ -182,7 +185,13 @@ Fidelity MeasureFidelity(vtkUnstructuredGrid* hexes, vtkPolyData* input, const p
 
 vtkPolycubeHexMesher::vtkPolycubeHexMesher()
 {
+  this->SetController(vtkMultiProcessController::GetGlobalController());
   this->SetNumberOfOutputPorts(3);
+}
+
+vtkPolycubeHexMesher::~vtkPolycubeHexMesher()
+{
+  this->SetController(nullptr);
 }
 
 int vtkPolycubeHexMesher::FillOutputPortInformation(int port, vtkInformation* info)
@@ -204,7 +213,13 @@ int vtkPolycubeHexMesher::FillInputPortInformation(int, vtkInformation* info)
 int vtkPolycubeHexMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  // On several ranks, rank 0 computes on the whole surface (vtkPolycubeHexParallel.h); first, before any return.
+  const vtkSmartPointer<vtkPolyData> input =
+    polycubehex::GatherOnFirstRank(this->Controller, vtkPolyData::GetData(inputVector[0], 0));
+  if (!input)
+  {
+    return 1; // another rank computes; this one's outputs stay empty
+  }
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkUnstructuredGrid* parametricOutput = vtkUnstructuredGrid::GetData(outputVector, 1);
   vtkPolyData* distanceOutput = vtkPolyData::GetData(outputVector, 2);

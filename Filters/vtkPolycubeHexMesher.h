@@ -39,6 +39,8 @@
 #include "PolycubeHexFiltersModule.h" // for export macro
 #include "vtkUnstructuredGridAlgorithm.h"
 
+class vtkMultiProcessController;
+
 class POLYCUBEHEXFILTERS_EXPORT vtkPolycubeHexMesher : public vtkUnstructuredGridAlgorithm
 {
 public:
@@ -125,9 +127,19 @@ public:
   vtkBooleanMacro(BoundaryFitting, bool);
   ///@}
 
+  ///@{
+  /**
+   * The processes the input is spread over; default: the global controller (ParaView's or mpiexec's ranks). With
+   * several, rank 0 computes on every rank's piece put together and the other ranks' outputs stay empty, without
+   * error (vtkPolycubeHexParallel.h). nullptr: this process alone.
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkPolycubeHexMesher();
-  ~vtkPolycubeHexMesher() override = default;
+  ~vtkPolycubeHexMesher() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
@@ -142,6 +154,8 @@ protected:
   int OptimizationIterations = 100;
   bool ProjectToSurface = true;
   bool BoundaryFitting = true;
+
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkPolycubeHexMesher(const vtkPolycubeHexMesher&) = delete;

@@ -1,8 +1,10 @@
 #include "vtkSLOSegmentation.h"
 
 #include "Segmentation/SLOSegmentation.h"
+#include "vtkPolycubeHexParallel.h"
 #include "vtkPolycubeHexSurface.h"
 
+#include <vtkMultiProcessController.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -14,11 +16,28 @@
 #include <exception>
 
 vtkStandardNewMacro(vtkSLOSegmentation);
+vtkCxxSetObjectMacro(vtkSLOSegmentation, Controller, vtkMultiProcessController);
+
+vtkSLOSegmentation::vtkSLOSegmentation()
+{
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+vtkSLOSegmentation::~vtkSLOSegmentation()
+{
+  this->SetController(nullptr);
+}
 
 int vtkSLOSegmentation::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  // On several ranks, rank 0 computes on the whole surface (vtkPolycubeHexParallel.h); first, before any return.
+  const vtkSmartPointer<vtkPolyData> input =
+    polycubehex::GatherOnFirstRank(this->Controller, vtkPolyData::GetData(inputVector[0], 0));
+  if (!input)
+  {
+    return 1; // another rank computes; this one's outputs stay empty
+  }
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
 
   // Parameter errors first: they do not depend on the surface.

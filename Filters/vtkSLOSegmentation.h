@@ -26,6 +26,8 @@
 #include "PolycubeHexFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+class vtkMultiProcessController;
+
 class POLYCUBEHEXFILTERS_EXPORT vtkSLOSegmentation : public vtkPolyDataAlgorithm
 {
 public:
@@ -126,9 +128,19 @@ public:
   void SetClusteringMethodToPAM() { this->SetClusteringMethod(PAM); }
   ///@}
 
+  ///@{
+  /**
+   * The processes the input is spread over; default: the global controller (ParaView's or mpiexec's ranks). With
+   * several, rank 0 computes on every rank's piece put together and the other ranks' outputs stay empty, without
+   * error (vtkPolycubeHexParallel.h). nullptr: this process alone.
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
-  vtkSLOSegmentation() = default;
-  ~vtkSLOSegmentation() override = default;
+  vtkSLOSegmentation();
+  ~vtkSLOSegmentation() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -143,6 +155,8 @@ protected:
   double CurvatureEpsilon = 0.1;
   double MinimumSegmentSize = 0.01;
   int ClusteringMethod = CVT;
+
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkSLOSegmentation(const vtkSLOSegmentation&) = delete;

@@ -31,3 +31,42 @@ set_tests_properties(ParaView.TestCurveSkeletonPlugin ParaView.TestSLOSegmentati
   # pvbatch prints Python exceptions but may still exit 0.
   FAIL_REGULAR_EXPRESSION "Traceback|AssertionError")
 set_tests_properties(ParaView.TestCurveSkeletonPluginImage PROPERTIES LABELS rendering)
+
+# Parallel ParaView: the serial run writes its mesh's figures (a fixture), then two ranks of pvbatch with the surface
+# read on rank 0 and distributed over the ranks, and a 2-rank pvserver with a pvpython client, must give that mesh
+# bit for bit; no rank may log an error.
+find_program(POLYCUBEHEX_MPIEXEC mpiexec)
+find_program(POLYCUBEHEX_PVSERVER pvserver)
+find_program(POLYCUBEHEX_PVPYTHON pvpython
+  HINTS "${POLYCUBEHEX_PARAVIEW_PYTHON_ROOT}/usr/bin" NO_DEFAULT_PATH)
+find_program(POLYCUBEHEX_PVPYTHON pvpython)
+set(parallel_model "${POLYCUBEHEX_DATA_DIR}/l_block.vtp")
+set(parallel_serial "${temporary_dir}/TestParallelPlugin_serial.json")
+set(parallel_script "${CMAKE_CURRENT_SOURCE_DIR}/TestParallelPlugin.py")
+add_test(NAME ParaView.TestParallelPluginSerial
+  COMMAND "${POLYCUBEHEX_PVBATCH}" "${parallel_script}" "${plugin}" "${parallel_model}" "${parallel_serial}" serial)
+set_tests_properties(ParaView.TestParallelPluginSerial PROPERTIES FIXTURES_SETUP parallel_serial)
+# Open MPI refuses root without these; the tests run as root in CI.
+set(mpi_environment "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+if(POLYCUBEHEX_MPIEXEC)
+  foreach(mode IN ITEMS rank0 distributed)
+    add_test(NAME ParaView.TestParallelPlugin_${mode}
+      COMMAND "${POLYCUBEHEX_MPIEXEC}" -n 2 "${POLYCUBEHEX_PVBATCH}" "${parallel_script}" "${plugin}"
+        "${parallel_model}" "${parallel_serial}" ${mode})
+    set_tests_properties(ParaView.TestParallelPlugin_${mode} PROPERTIES FIXTURES_REQUIRED parallel_serial
+      ENVIRONMENT "PYTHONPATH=${python_path};${mpi_environment}" TIMEOUT 300
+      FAIL_REGULAR_EXPRESSION "Traceback|AssertionError|ERR\\||ERROR:")
+  endforeach()
+endif()
+if(POLYCUBEHEX_MPIEXEC AND POLYCUBEHEX_PVSERVER AND POLYCUBEHEX_PVPYTHON)
+  add_test(NAME ParaView.TestClientServerPlugin
+    COMMAND "${POLYCUBEHEX_PVPYTHON}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestClientServerPlugin.py"
+      "${plugin}" "${parallel_model}" "${parallel_serial}" "${POLYCUBEHEX_MPIEXEC}" "${POLYCUBEHEX_PVSERVER}")
+  # pvpython puts the system's packages before PYTHONPATH; the script puts PYTHONPATH back in front. The client's
+  # socket complains when the server is stopped at the end: only the checks count here.
+  set_tests_properties(ParaView.TestClientServerPlugin PROPERTIES FIXTURES_REQUIRED parallel_serial
+    ENVIRONMENT "PYTHONPATH=${python_path}:${CMAKE_CURRENT_SOURCE_DIR};${mpi_environment}" TIMEOUT 300
+    FAIL_REGULAR_EXPRESSION "Traceback|AssertionError")
+endif()
+set_tests_properties(ParaView.TestParallelPluginSerial PROPERTIES ENVIRONMENT "PYTHONPATH=${python_path}"
+  FAIL_REGULAR_EXPRESSION "Traceback|AssertionError|ERR\\||ERROR:")

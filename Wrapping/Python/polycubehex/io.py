@@ -33,22 +33,23 @@ def _read_with_vtk(path, reader):
     return surface
 
 
+def _read_counted(path, reader, expected, what):
+    """Runs a VTK reader and checks that it read the `expected` polygons the file holds (`what` names them)."""
+    surface = _read_with_vtk(path, reader)
+    read = surface.GetPolys().GetNumberOfCells()
+    if read != expected:
+        raise SurfaceFileError(f"{path}: the reader read {read} {what} where the file holds {expected}: the file is "
+                               f"corrupted")
+    return surface
+
+
 def _read_stl(path):
     kind, triangles = check_stl(path)
-    surface = _read_with_vtk(path, vtkSTLReader())
-    if surface.GetPolys().GetNumberOfCells() != triangles:
-        raise SurfaceFileError(f"{path}: the STL reader read {surface.GetPolys().GetNumberOfCells()} triangles "
-                               f"where the {kind} file holds {triangles}: the file is corrupted")
-    return surface
+    return _read_counted(path, vtkSTLReader(), triangles, f"triangles ({kind} STL)")
 
 
 def _read_obj(path):
-    vertices, faces = check_obj(path)
-    surface = _read_with_vtk(path, vtkOBJReader())
-    if surface.GetPolys().GetNumberOfCells() != faces:
-        raise SurfaceFileError(f"{path}: the OBJ reader read {surface.GetPolys().GetNumberOfCells()} faces where "
-                               f"the file holds {faces}")
-    return surface
+    return _read_counted(path, vtkOBJReader(), check_obj(path)[1], "faces")
 
 
 _READERS = {".obj": _read_obj, ".off": read_off, ".stl": _read_stl, ".ply": read_ply,
