@@ -23,7 +23,8 @@ bool SameBits(double a, double b)
 
 bool SameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b)
 {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+  return a.size() == b.size() &&
+    (a.size() == 0 || std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0); // no data() when empty
 }
 
 Eigen::VectorXd Random(std::mt19937& generator, Eigen::Index n)

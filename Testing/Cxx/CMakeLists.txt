@@ -52,3 +52,8 @@ polycubehex_filter_test(TestGHBECVTPolycubeImage
 set_tests_properties(Filters.TestGHBECVTPolycubeImage PROPERTIES LABELS rendering)
 polycubehex_filter_test(TestHexScaledJacobian)
 target_link_libraries(TestHexScaledJacobian PRIVATE PolycubeHexCore)
+
+# The longest filter tests (minutes here, tens of minutes under the sanitizers): CI's sanitizer run leaves them out
+# (`./setup.sh asan -LE long`); `./setup.sh asan` runs them.
+set_tests_properties(Filters.TestPolycubeHexMesher Filters.TestCurveSkeletonSharedData
+  Filters.TestGHBECVTPolycubeSharedData Filters.TestPolycubeHexMesherSharedData PROPERTIES LABELS long)

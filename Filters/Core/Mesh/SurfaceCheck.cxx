@@ -440,7 +440,8 @@ bool PrepareSurface(const TriangleMesh& input, int nonTriangleCells, TriangleMes
     d.InconsistentEdges = d.NonOrientable ? d.InconsistentEdges : 0;
   }
   // Inward orientation is only defined, and only fixable losslessly, on an otherwise valid closed surface.
-  report.SignedVolume = SignedVolume(output);
+  // Triangles with an out-of-range index are in `output` still (counted as degenerate): only `valid` is read then.
+  report.SignedVolume = SignedVolume(d.IsValid() ? output : topologyMesh);
   if (d.IsValid() && report.SignedVolume < 0.0)
   {
     for (Triangle& t : output.Triangles)
