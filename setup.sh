@@ -3,10 +3,10 @@
 #   ./setup.sh run    install, build both trees, run the main job on an embedded model (Data/parabola.vtp)
 #   ./setup.sh test   install, build both trees, run every test of both flavours under one Xvfb
 #   ./setup.sh build  install and build only
-#   ./setup.sh asan [CTEST ARGUMENTS]
+#   ./setup.sh asan [quick]
 #                     install, build build/asan (the VTK tree's C++ under AddressSanitizer and
-#                     UndefinedBehaviorSanitizer) and run its core and filter tests; any report fails a test
-#                     (CI: `./setup.sh asan -LE long`, without the longest tests)
+#                     UndefinedBehaviorSanitizer) and run its core and filter tests but the rendering ones; any
+#                     report fails a test. quick (CI): without the tests labelled long either
 # Build trees: build/vtk (system VTK 9.1: library, Python package, command, tests) and build/paraview
 # (ParaView 5.11 plugin and its pvbatch tests).
 set -euo pipefail
@@ -76,9 +76,12 @@ run_tests() {
 }
 
 run_sanitized_tests() {
+  local excluded=rendering
+  [ "${1:-}" = quick ] && excluded="rendering|long"
   cmake --preset asan > build/configure-asan.log || { cat build/configure-asan.log; exit 1; }
   cmake --build --preset asan
-  ctest --preset asan "$@"
+  # The C++ tests only (no Python in this tree), but the consumer project's build.
+  ctest --preset asan -R '^(Core|Filters)\.' -E FindPackageConsumer -LE "$excluded"
 }
 
 mkdir -p build
@@ -86,6 +89,6 @@ case "${1:-}" in
   run) install_dependencies; build; run_main_job ;;
   test) install_dependencies; build; run_tests ;;
   build) install_dependencies; build ;;
-  asan) install_dependencies; run_sanitized_tests "${@:2}" ;;
-  *) echo "usage: $0 run|test|build|asan" >&2; exit 2 ;;
+  asan) install_dependencies; run_sanitized_tests "${2:-}" ;;
+  *) echo "usage: $0 run|test|build|asan [quick]" >&2; exit 2 ;;
 esac

@@ -54,6 +54,6 @@ polycubehex_filter_test(TestHexScaledJacobian)
 target_link_libraries(TestHexScaledJacobian PRIVATE PolycubeHexCore)
 
 # The longest filter tests (minutes here, tens of minutes under the sanitizers): CI's sanitizer run leaves them out
-# (`./setup.sh asan -LE long`); `./setup.sh asan` runs them.
+# (`./setup.sh asan quick`); `./setup.sh asan` runs them.
 set_tests_properties(Filters.TestPolycubeHexMesher Filters.TestCurveSkeletonSharedData
   Filters.TestGHBECVTPolycubeSharedData Filters.TestPolycubeHexMesherSharedData PROPERTIES LABELS long)
