@@ -9,6 +9,8 @@ import subprocess
 import tempfile
 import unittest
 
+import meshio
+
 from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON
 from vtkmodules.vtkFiltersCore import vtkTriangleFilter
 from vtkmodules.vtkFiltersSources import vtkPlaneSource
@@ -133,6 +135,12 @@ class Command(unittest.TestCase):
                 cells, points = self.read_back(output)
                 self.assertEqual(cells, report["hex"]["cells"])
                 self.assertGreater(points, cells)  # a hex mesh has about as many points as cells, more with the boundary
+                if extension == ".vtu":
+                    # No string arrays in what the command writes: meshio (FE tools' reader) refuses them.
+                    mesh = meshio.read(output)
+                    self.assertEqual(sum(len(block.data) for block in mesh.cells if block.type == "hexahedron"),
+                                     cells)
+                    self.assertEqual(len(mesh.points), points)
 
     def test_surface_distance(self):
         # --surface-distance writes the input with each point's distance to the hex boundary; its largest value is

@@ -2,7 +2,7 @@
 import os
 
 from vtkmodules.vtkCommonCore import vtkIdList
-from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkCommonDataModel import vtkFieldData, vtkPolyData
 from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
 from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
 from vtkmodules.vtkIOLegacy import vtkDataSetReader, vtkPolyDataWriter, vtkUnstructuredGridWriter
@@ -120,6 +120,24 @@ def _write_medit(grid, path):
         f.write("\nEnd\n")
 
 
+def _without_string_arrays(data):
+    """A shallow copy of `data` without string arrays in its field, point and cell data: meshio and other readers of
+    .vtu refuse them ("Illegal data type 'String'"); the reasons they would hold are in the command's report."""
+    copy = data.NewInstance()
+    copy.ShallowCopy(data)
+    field = vtkFieldData()  # a new one: a shallow copy may share the original's
+    for i in range(data.GetFieldData().GetNumberOfArrays()):
+        if not data.GetFieldData().GetAbstractArray(i).IsA("vtkStringArray"):
+            field.AddArray(data.GetFieldData().GetAbstractArray(i))
+    copy.SetFieldData(field)
+    for attributes in (copy.GetPointData(), copy.GetCellData()):
+        strings = [attributes.GetAbstractArray(i).GetName() for i in range(attributes.GetNumberOfArrays())
+                   if attributes.GetAbstractArray(i).IsA("vtkStringArray")]
+        for name in strings:
+            attributes.RemoveArray(name)
+    return copy
+
+
 def write_mesh(grid, path):
     """Writes a vtkUnstructuredGrid by extension: .vtu (XML, binary), .vtk (legacy, binary), .mesh (Medit)."""
     extension = os.path.splitext(path)[1].lower()
@@ -144,6 +162,6 @@ def write_mesh(grid, path):
     else:
         raise SurfaceFileError(f"{path}: unknown mesh extension '{extension}' (known: {', '.join(MESH_EXTENSIONS)})")
     writer.SetFileName(path)
-    writer.SetInputData(grid)
+    writer.SetInputData(_without_string_arrays(grid))
     if not writer.Write():
         raise SurfaceFileError(f"{path}: could not be written")
