@@ -6,13 +6,13 @@
 #include "vtkPolycubeHexSurface.h"
 
 #include <vtkCellArray.h>
-#include <vtkMultiProcessController.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
+#include <vtkMultiProcessController.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>

@@ -10,7 +10,6 @@
 #include "vtkPolycubeHexSurface.h"
 
 #include <vtkCellArray.h>
-#include <vtkMultiProcessController.h>
 #include <vtkCellData.h>
 #include <vtkCharArray.h>
 #include <vtkDataArray.h>
@@ -20,6 +19,7 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
+#include <vtkMultiProcessController.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>

@@ -6,7 +6,6 @@
 #include "vtkPolycubeHexSurface.h"
 
 #include <vtkCellArray.h>
-#include <vtkMultiProcessController.h>
 #include <vtkCellData.h>
 #include <vtkCellLocator.h>
 #include <vtkIdList.h>
@@ -20,6 +19,7 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkMeshQuality.h>
+#include <vtkMultiProcessController.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>

@@ -4,11 +4,11 @@
 #include "vtkPolycubeHexParallel.h"
 #include "vtkPolycubeHexSurface.h"
 
-#include <vtkMultiProcessController.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
+#include <vtkMultiProcessController.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>

@@ -38,6 +38,14 @@
 namespace filtertesting
 {
 
+/// A copy of `data` that owns its arrays: edits to it leave `data` (and the pipeline that made it) alone.
+inline vtkSmartPointer<vtkPolyData> DeepCopyOf(vtkPolyData* data)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->DeepCopy(data);
+  return copy;
+}
+
 /// `source` triangulated and cleaned as a CAD export's STL would be read: its triangles span whole faces.
 inline vtkSmartPointer<vtkPolyData> CADSurface(vtkAlgorithm* source)
 {

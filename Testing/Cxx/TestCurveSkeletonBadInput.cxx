@@ -24,9 +24,7 @@ vtkSmartPointer<vtkPolyData> Sphere()
   sphere->SetThetaResolution(16);
   sphere->SetPhiResolution(12);
   sphere->Update();
-  vtkSmartPointer<vtkPolyData> copy = vtkSmartPointer<vtkPolyData>::New();
-  copy->DeepCopy(sphere->GetOutput());
-  return copy;
+  return filtertesting::DeepCopyOf(sphere->GetOutput());
 }
 
 vtkSmartPointer<vtkPolyData> FromArrays(

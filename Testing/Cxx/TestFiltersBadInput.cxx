@@ -36,17 +36,10 @@ vtkSmartPointer<vtkPolyData> Sphere()
   vtkNew<vtkTriangleFilter> triangles;
   triangles->SetInputConnection(sphere->GetOutputPort());
   triangles->Update();
-  auto copy = vtkSmartPointer<vtkPolyData>::New();
-  copy->DeepCopy(triangles->GetOutput());
-  return copy;
+  return filtertesting::DeepCopyOf(triangles->GetOutput());
 }
 
-vtkSmartPointer<vtkPolyData> Copy(vtkPolyData* data)
-{
-  auto copy = vtkSmartPointer<vtkPolyData>::New();
-  copy->DeepCopy(data);
-  return copy;
-}
+using filtertesting::DeepCopyOf;
 
 /// A filter of each kind, made fresh for each case.
 using Factory = std::function<vtkSmartPointer<vtkAlgorithm>()>;
@@ -138,7 +131,7 @@ vtkSmartPointer<vtkPolyData> BoxPolycube(const std::string& data)
   polycube->SetInputData(filtertesting::ReadSurface(data + "/box.vtp"));
   polycube->Update();
   CHECK(polycube->GetOutput()->GetFieldData()->GetArray("PolycubeValid")->GetTuple1(0) == 1.0);
-  return Copy(polycube->GetOutput());
+  return DeepCopyOf(polycube->GetOutput());
 }
 
 /// What vtkPolycubeHexMesher reads besides the surface: the polycube's arrays, and the grid's size.
@@ -149,12 +142,12 @@ void MesherInput(const std::string& data)
   const std::string notPolycube = "The input is not a polycube";
   ExpectError(mesher, Sphere(), notPolycube, "a surface without polycube arrays");
   {
-    auto p = Copy(good);
+    auto p = DeepCopyOf(good);
     p->GetPointData()->RemoveArray("PolycubeCoordinates");
     ExpectError(mesher, p, notPolycube, "no PolycubeCoordinates");
   }
   {
-    auto p = Copy(good);
+    auto p = DeepCopyOf(good);
     vtkNew<vtkDoubleArray> two;
     two->SetName("PolycubeCoordinates");
     two->SetNumberOfComponents(2);
@@ -164,35 +157,35 @@ void MesherInput(const std::string& data)
     ExpectError(mesher, p, notPolycube, "2-component PolycubeCoordinates");
   }
   {
-    auto p = Copy(good);
+    auto p = DeepCopyOf(good);
     p->GetPointData()->GetArray("PolycubeCoordinates")->SetNumberOfTuples(p->GetNumberOfPoints() / 2);
     ExpectError(mesher, p, notPolycube, "PolycubeCoordinates shorter than the points");
   }
   {
-    auto p = Copy(good);
+    auto p = DeepCopyOf(good);
     vtkNew<vtkIntArray> empty;
     empty->SetName("PolycubeValid");
     p->GetFieldData()->AddArray(empty);
     ExpectError(mesher, p, notPolycube, "an empty PolycubeValid");
   }
   {
-    auto p = Copy(good);
+    auto p = DeepCopyOf(good);
     p->GetFieldData()->GetArray("PolycubeValid")->SetTuple1(0, 0.0);
     ExpectError(mesher, p, "is not valid", "PolycubeValid 0");
   }
   {
-    auto p = Copy(good);
+    auto p = DeepCopyOf(good);
     p->GetPointData()->GetArray("PolycubeCoordinates")->SetComponent(4, 1, NaN);
     ExpectError(mesher, p, "are not finite", "a NaN polycube coordinate");
   }
   {
-    auto p = Copy(good);
+    auto p = DeepCopyOf(good);
     p->GetCellData()->GetArray("PolycubeLabel")->SetTuple1(3, 9.0);
     ExpectError(mesher, p, "is not in 0..5", "a label past 5");
   }
   {
     // Labels that disagree with the coordinates, declared valid: the chart planes are not planes.
-    auto p = Copy(good);
+    auto p = DeepCopyOf(good);
     vtkDataArray* labels = p->GetCellData()->GetArray("PolycubeLabel");
     for (vtkIdType t = 0; t < labels->GetNumberOfTuples(); ++t)
     {
@@ -227,8 +220,8 @@ void SkeletonInput(const std::string& data)
   vtkNew<vtkCurveSkeleton> skeleton;
   skeleton->SetInputData(filtertesting::ReadSurface(data + "/capsule.vtp"));
   skeleton->Update();
-  const vtkSmartPointer<vtkPolyData> graph = Copy(skeleton->GetOutput(0));
-  const vtkSmartPointer<vtkPolyData> surface = Copy(skeleton->GetOutput(1));
+  const vtkSmartPointer<vtkPolyData> graph = DeepCopyOf(skeleton->GetOutput(0));
+  const vtkSmartPointer<vtkPolyData> surface = DeepCopyOf(skeleton->GetOutput(1));
   auto run = [&](vtkPolyData* s, vtkPolyData* g, const std::string& text, const std::string& name) {
     vtkNew<vtkGHBECVTPolycube> polycube;
     polycube->SetInputData(0, s);
@@ -239,33 +232,33 @@ void SkeletonInput(const std::string& data)
   run(surface, Sphere(), notSkeleton, "a surface on the skeleton port");
   run(surface, vtkNew<vtkPolyData>(), notSkeleton, "an empty skeleton");
   {
-    auto g = Copy(graph);
+    auto g = DeepCopyOf(graph);
     g->GetPointData()->RemoveArray("FrameU");
     run(surface, g, notSkeleton, "a skeleton without frames");
   }
   {
-    auto g = Copy(graph);
+    auto g = DeepCopyOf(graph);
     g->GetPointData()->GetArray("Radius")->SetNumberOfTuples(1);
     run(surface, g, "has 1 tuples", "a Radius array shorter than the points");
   }
   {
-    auto g = Copy(graph);
+    auto g = DeepCopyOf(graph);
     g->GetPointData()->GetArray("Tangent")->SetComponent(0, 0, NaN);
     run(surface, g, "non-finite", "a NaN tangent");
   }
   {
-    auto g = Copy(graph);
+    auto g = DeepCopyOf(graph);
     const vtkIdType far[2] = { 0, g->GetNumberOfPoints() + 10 };
     g->GetLines()->InsertNextCell(2, far);
     run(surface, g, "refers to point", "a skeleton line past the last point");
   }
   {
-    auto s = Copy(surface);
+    auto s = DeepCopyOf(surface);
     s->GetCellData()->GetArray("SkeletonPointId")->SetTuple1(2, graph->GetNumberOfPoints() + 3);
     run(s, graph, "refers to no point of the skeleton", "a SkeletonPointId past the skeleton");
   }
   {
-    auto s = Copy(surface);
+    auto s = DeepCopyOf(surface);
     s->GetCellData()->RemoveArray("SkeletonPointId");
     run(s, graph, "needs the cell data SkeletonPointId", "no SkeletonPointId");
   }

@@ -74,9 +74,7 @@ vtkSmartPointer<vtkPolyData> Plate(const Loop& outer, const std::vector<Loop>& h
   vtkNew<vtkCleanPolyData> clean;
   clean->SetInputConnection(triangles->GetOutputPort());
   clean->Update();
-  auto surface = vtkSmartPointer<vtkPolyData>::New();
-  surface->DeepCopy(clean->GetOutput());
-  return surface;
+  return filtertesting::DeepCopyOf(clean->GetOutput());
 }
 
 /// A disc of radius 1 with `bolts` holes on a circle of radius 0.7 (and a bore of radius 0.35 when asked).

@@ -28,12 +28,13 @@ class SurfaceFileError(RuntimeError):
     """A surface file that is missing, unreadable, malformed or of an unknown kind."""
 
 
+# VTK's "ERROR: In FILE, line N\nCLASS (ADDRESS): " prefix of an error or warning: where, not what.
+VTK_MESSAGE_PREFIX = re.compile(r"(?:ERROR|Warning|Generic Warning): In \S+, line \d+\s+(?:\S+ \(0x[0-9a-fA-F]+\):\s*)?")
+
+
 class ReaderMessages:
     """Collects what VTK prints while it is active (errors and warnings of readers and of their helpers, which
     observers on the reader do not see), instead of letting it reach the terminal."""
-
-    # VTK's "ERROR: In FILE, line N\nCLASS (ADDRESS): " prefix: where, not what.
-    _prefix = re.compile(r"(?:ERROR|Warning|Generic Warning): In \S+, line \d+\s+(?:\S+ \(0x[0-9a-fA-F]+\):\s*)?")
 
     def __enter__(self):
         self._previous = vtkOutputWindow.GetInstance()
@@ -53,7 +54,7 @@ class ReaderMessages:
         output = self._window.GetOutput()
         if isinstance(output, bytes):  # what a reader echoes of a corrupted file need not be UTF-8
             output = output.decode("utf-8", errors="replace")
-        messages = (" ".join(m.split()) for m in self._prefix.split(output))
+        messages = (" ".join(m.split()) for m in VTK_MESSAGE_PREFIX.split(output))
         # an executive's "Algorithm X(ADDRESS) returned failure for request: <the request, dumped>" adds nothing
         return "; ".join(m for m in messages if m and not m.startswith("Algorithm "))
 
@@ -140,15 +141,14 @@ def read_ply(path):
     except Exception as error:  # meshio raises what numpy raises on malformed data
         raise SurfaceFileError(f"{path}: malformed PLY file (meshio: {type(error).__name__}: "
                                f"{' '.join(str(error).split())[:200]})") from None
-    return polydata_from_arrays(path, mesh.points, [block.data for block in mesh.cells
-                                                    if block.type in ("triangle", "quad", "polygon")])
+    return polydata_from_arrays(mesh.points, [block.data for block in mesh.cells
+                                              if block.type in ("triangle", "quad", "polygon")])
 
 
-def polydata_from_arrays(path, points, polygons):
-    """A vtkPolyData from a (n, 3) point array and arrays of polygons (one (m, k) array per polygon size k),
-    checked with check_arrays first."""
+def polydata_from_arrays(points, polygons):
+    """A vtkPolyData from a (n, 3) point array and arrays of polygons (one (m, k) array per polygon size k), as read:
+    read_surface checks it (check_surface) like every other reader's output."""
     points = numpy.ascontiguousarray(points)
-    check_arrays(path, points, polygons)
     vtk_points = vtkPoints()
     vtk_points.SetData(numpy_to_vtk(points, deep=True))
     offsets, connectivity, start = [numpy.zeros(1, numpy.int64)], [], 0
@@ -286,7 +286,7 @@ def read_off(path):
             by_size.setdefault(n, []).append([int(w) for w in words[1:1 + n]])
     except (IndexError, ValueError) as error:
         raise SurfaceFileError(f"{path}: truncated or malformed OFF file ({error})") from None
-    return polydata_from_arrays(path, points, [numpy.array(faces) for faces in by_size.values()])
+    return polydata_from_arrays(points, [numpy.array(faces) for faces in by_size.values()])
 
 
 # --- every surface -----------------------------------------------------------------------------------------------

@@ -5,13 +5,13 @@ vtkPolycubeHexMesher; when that polycube is not valid, it runs vtkSLOSegmentatio
 segments as pre-segmentation (the paper's §4), and keeps that result if it is valid. It returns the hex grid
 (``None`` on failure) and the report, a dict that ``json.dump`` writes as is.
 """
-import re
 import time
 
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkCommonCore import vtkCommand
 
+from .filecheck import VTK_MESSAGE_PREFIX
 from .PolycubeHexFilters import vtkCurveSkeleton, vtkGHBECVTPolycube, vtkPolycubeHexMesher, vtkSLOSegmentation
 
 
@@ -23,16 +23,13 @@ class _Messages:
         algorithm.AddObserver(vtkCommand.ErrorEvent, self._error)
         algorithm.AddObserver(vtkCommand.WarningEvent, self._warning)
 
-    # VTK's "ERROR: In FILE, line N\nCLASS (ADDRESS): " prefix: where, not what.
-    _prefix = re.compile(r"^(ERROR|Warning): In .*?, line \d+\s+\S+ \(0x[0-9a-fA-F]+\):\s*")
-
     @calldata_type(VTK_STRING)
     def _error(self, caller, event, message=None):
-        self.errors.append(self._prefix.sub("", " ".join(str(message or "").split())))
+        self.errors.append(VTK_MESSAGE_PREFIX.sub("", " ".join(str(message or "").split())))
 
     @calldata_type(VTK_STRING)
     def _warning(self, caller, event, message=None):
-        self.warnings.append(self._prefix.sub("", " ".join(str(message or "").split())))
+        self.warnings.append(VTK_MESSAGE_PREFIX.sub("", " ".join(str(message or "").split())))
 
 
 class StageError(RuntimeError):
