@@ -14,7 +14,8 @@ cd "$(dirname "$0")"
 
 PACKAGES=(
   cmake g++ make
-  libvtk9-dev python3-vtk9 python3-numpy python3-meshio libeigen3-dev libspectra-dev libcgal-dev
+  libvtk9-dev python3-vtk9 python3-numpy python3-meshio python3-matplotlib libeigen3-dev libspectra-dev libcgal-dev
+  calculix-ccx gmsh
   paraview paraview-dev
   xvfb xauth libgl1-mesa-dri
 )

@@ -226,6 +226,7 @@ def cases(f):
         ("--cells negative", ["--cells", "-5"], f.box, "arguments", "--cells -5: must be in"),
         ("--cells past an int", ["--cells", "1000000000000"], f.box, "arguments", "must be in [0, --max-cells"),
         ("--max-cells 0", ["--max-cells", "0"], f.box, "arguments", "--max-cells 0: must be in"),
+        ("--msh-version 3", ["--msh-version", "3"], f.box, "arguments", "invalid choice"),
         ("--segmentation unknown", ["--segmentation", "sometimes"], f.box, "arguments", "invalid choice"),
         # memory: the grid is estimated before it is allocated
         ("--cell-size 0.0001", ["--cell-size", "0.0001"], f.box, "hex",

@@ -14,6 +14,7 @@ import meshio
 from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON
 from vtkmodules.vtkFiltersCore import vtkTriangleFilter
 from vtkmodules.vtkFiltersSources import vtkPlaneSource
+from vtkmodules.vtkIOExodus import vtkExodusIIReader
 from vtkmodules.vtkIOLegacy import vtkUnstructuredGridReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLUnstructuredGridReader
 
@@ -113,7 +114,7 @@ class Command(unittest.TestCase):
 
     def test_every_output_format(self):
         with tempfile.TemporaryDirectory() as directory:
-            for extension in (".vtu", ".vtk", ".mesh"):
+            for extension in (".vtu", ".vtk", ".inp", ".msh", ".bdf", ".mesh", ".e", ".exo"):
                 output = os.path.join(directory, "l_block" + extension)
                 report_path = os.path.join(directory, "l_block" + extension + ".json")
                 result = self.run_command(os.path.join(DATA, "l_block.vtp"), "-o", output, "--report", report_path)
@@ -142,6 +143,16 @@ class Command(unittest.TestCase):
                                      cells)
                     self.assertEqual(len(mesh.points), points)
 
+    def test_msh_version(self):
+        # .msh is Gmsh 4.1 unless --msh-version 2.2 says otherwise (Python.TestFEFormats checks both in full).
+        with tempfile.TemporaryDirectory() as directory:
+            for option, version in (([], "4.1"), (["--msh-version", "2.2"], "2.2")):
+                output = os.path.join(directory, f"box{version}.msh")
+                result = self.run_command(os.path.join(DATA, "box.vtp"), "-o", output, "--cell-size", "0.2", *option)
+                self.assertEqual(result.returncode, 0, result.stderr)
+                with open(output, encoding="ascii") as f:
+                    self.assertEqual(f.read().split("\n")[1], f"{version} 0 8")
+
     def test_surface_distance(self):
         # --surface-distance writes the input with each point's distance to the hex boundary; its largest value is
         # the input's side of the Hausdorff distance, and the report's mean distance lies below that.
@@ -166,17 +177,18 @@ class Command(unittest.TestCase):
                                    hexes["mean_distance"], delta=1e-3 * hexes["mean_distance"])
 
     def read_back(self, path):
-        if path.endswith(".mesh"):
-            with open(path, encoding="ascii") as f:
-                words = f.read().split()
-            vertices = int(words[words.index("Vertices") + 1])
-            start = words.index("Hexahedra")
-            count = int(words[start + 1])
-            indices = [int(w) for w in words[start + 2:start + 2 + 9 * count]]
-            hexes = [indices[9 * i:9 * i + 8] for i in range(count)]
-            self.assertTrue(all(1 <= v <= vertices for h in hexes for v in h))  # 1-based
-            self.assertEqual(words[-1], "End")
-            return count, vertices
+        """The hexes and points of a written mesh, read by the format's client (Python.TestFEFormats compares each
+        format in full)."""
+        if path.endswith((".e", ".exo")):
+            reader = vtkExodusIIReader()
+            reader.SetFileName(path)
+            reader.SetSqueezePoints(False)
+            reader.Update()
+            volume = reader.GetOutput().GetBlock(0).GetBlock(0)
+            return volume.GetNumberOfCells(), volume.GetNumberOfPoints()
+        if not path.endswith((".vtu", ".vtk")):
+            mesh = meshio.read(path)
+            return sum(len(block.data) for block in mesh.cells if block.type == "hexahedron"), len(mesh.points)
         reader = vtkXMLUnstructuredGridReader() if path.endswith(".vtu") else vtkUnstructuredGridReader()
         reader.SetFileName(path)
         reader.Update()

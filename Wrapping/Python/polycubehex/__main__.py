@@ -1,12 +1,13 @@
 """The polycubehex command: a closed triangle surface to an all-hex mesh.
 
   polycubehex INPUT -o OUTPUT [--report REPORT.json] [--cell-size H | --cells N] [--max-cells N] [--no-pillowing]
-              [--no-boundary-fitting] [--segmentation auto|always|never]
+              [--no-boundary-fitting] [--segmentation auto|always|never] [--msh-version 4.1|2.2]
   polycubehex skeleton INPUT [-o PREFIX]
 
 The first form runs skeleton, polycube (with SLO pre-segmentation when the polycube without it is not
-valid) and hex mesher in one VTK pipeline and writes OUTPUT by extension: .vtu, .vtk (legacy) or .mesh
-(Medit). The second writes PREFIX_skeleton.vtp and PREFIX_surface.vtp. Progress bars per stage go to stderr,
+valid) and hex mesher in one VTK pipeline and writes OUTPUT by extension: .vtu, .vtk (legacy), or a
+finite-element format with the boundary set: .inp (Abaqus/CalculiX), .msh (Gmsh), .bdf (Nastran), .mesh
+(Medit), .e/.exo (Exodus II). The second writes PREFIX_skeleton.vtp and PREFIX_surface.vtp. Progress bars per stage go to stderr,
 a summary to stdout. Exit code 0 only on success; otherwise one line naming the stage and the reason (and
 the report, when asked for, says so too).
 """
@@ -21,6 +22,7 @@ from vtkmodules.vtkCommonDataModel import vtkPolyData
 import json
 
 from . import vtkCurveSkeleton  # noqa: F401  (the wrapped filter)
+from .femesh import MSH_VERSIONS
 from .io import MESH_EXTENSIONS, SurfaceFileError, read_surface, write_mesh, write_polydata
 from .pipeline import _Messages, mesh_surface
 
@@ -183,7 +185,7 @@ def mesh_command(args):
         print(f"polycubehex: warning: {warning}", file=sys.stderr)
     if grid is not None:
         try:
-            write_mesh(grid, args.output)
+            write_mesh(grid, args.output, msh_version=args.msh_version)
             if distances is not None:
                 write_polydata(distances, args.surface_distance)
         except SurfaceFileError as error:
@@ -260,7 +262,11 @@ def _main(argv):
     parser = _Parser(prog="polycubehex", description=summary,
                                      epilog="polycubehex skeleton INPUT [-o PREFIX]: the curve skeleton only.")
     parser.add_argument("input", help="closed triangle surface (.obj .off .stl .ply .vtp .vtk)")
-    parser.add_argument("-o", "--output", required=True, help="hex mesh to write (.vtu, .vtk or .mesh)")
+    parser.add_argument("-o", "--output", required=True,
+                        help="hex mesh to write: .vtu, .vtk, or with the boundary set .inp (Abaqus/CalculiX), .msh "
+                             "(Gmsh), .bdf (Nastran), .mesh (Medit), .e or .exo (Exodus II)")
+    parser.add_argument("--msh-version", choices=MSH_VERSIONS, default="4.1",
+                        help="the Gmsh format of a .msh output (default 4.1)")
     parser.add_argument("--report", help="JSON report to write")
     parser.add_argument("--surface-distance", metavar="SURFACE",
                         help="also write the input surface (.vtp or .vtk) with point data SurfaceDistance, each "

@@ -1,13 +1,13 @@
 """Reading surfaces and writing surfaces and hex meshes by file extension, for the polycubehex command and scripts."""
 import os
 
-from vtkmodules.vtkCommonCore import vtkIdList
 from vtkmodules.vtkCommonDataModel import vtkFieldData, vtkPolyData
 from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
 from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
 from vtkmodules.vtkIOLegacy import vtkDataSetReader, vtkPolyDataWriter, vtkUnstructuredGridWriter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter, vtkXMLUnstructuredGridWriter
 
+from .femesh import FE_EXTENSIONS, FEMeshError, write_fe_mesh
 from .filecheck import ReaderMessages, SurfaceFileError, check_obj, check_stl, check_surface, read_off, read_ply
 
 SURFACE_EXTENSIONS = (".obj", ".off", ".stl", ".ply", ".vtp", ".vtk")
@@ -99,25 +99,7 @@ def write_polydata(polydata, path):
         raise SurfaceFileError(f"{path}: could not be written")
 
 
-MESH_EXTENSIONS = (".vtu", ".vtk", ".mesh")
-
-
-def _write_medit(grid, path):
-    """Medit ASCII .mesh (MeshVersionFormatted 2): vertices, then hexahedra with 1-based indices in VTK's order
-    (bottom face counter-clockwise seen from the top, then the top face), reference 0."""
-    points = grid.GetPoints()
-    with open(path, "w", encoding="ascii") as f:
-        f.write("MeshVersionFormatted 2\nDimension 3\n\nVertices\n")
-        f.write(f"{grid.GetNumberOfPoints()}\n")
-        for i in range(grid.GetNumberOfPoints()):
-            x, y, z = points.GetPoint(i)
-            f.write(f"{x:.17g} {y:.17g} {z:.17g} 0\n")
-        f.write(f"\nHexahedra\n{grid.GetNumberOfCells()}\n")
-        cell = vtkIdList()
-        for c in range(grid.GetNumberOfCells()):
-            grid.GetCellPoints(c, cell)
-            f.write(" ".join(str(cell.GetId(k) + 1) for k in range(cell.GetNumberOfIds())) + " 0\n")
-        f.write("\nEnd\n")
+MESH_EXTENSIONS = (".vtu", ".vtk") + FE_EXTENSIONS
 
 
 def _without_string_arrays(data):
@@ -138,8 +120,10 @@ def _without_string_arrays(data):
     return copy
 
 
-def write_mesh(grid, path):
-    """Writes a vtkUnstructuredGrid by extension: .vtu (XML, binary), .vtk (legacy, binary), .mesh (Medit)."""
+def write_mesh(grid, path, msh_version="4.1"):
+    """Writes a hex mesh (vtkUnstructuredGrid) by extension: .vtu (XML, binary) and .vtk (legacy, binary) by VTK's
+    writers; .inp (Abaqus/CalculiX), .msh (Gmsh msh_version "4.1" or "2.2"), .bdf (Nastran), .mesh (Medit) and
+    .e/.exo (Exodus II) with a boundary set (polycubehex.femesh). Raises SurfaceFileError naming the problem."""
     extension = os.path.splitext(path)[1].lower()
     directory = os.path.dirname(path)
     if directory:
@@ -147,10 +131,12 @@ def write_mesh(grid, path):
             os.makedirs(directory, exist_ok=True)
         except OSError as error:
             raise SurfaceFileError(f"{path}: its folder cannot be made ({error.strerror or error})") from None
-    if extension == ".mesh":
+    if extension in FE_EXTENSIONS:
         try:
-            _write_medit(grid, path)
+            write_fe_mesh(grid, path, msh_version)
         except OSError as error:
+            raise SurfaceFileError(f"{path}: could not be written ({error.strerror or error})") from None
+        except FEMeshError as error:
             raise SurfaceFileError(f"{path}: could not be written ({error})") from None
         return
     if extension == ".vtu":
