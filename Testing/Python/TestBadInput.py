@@ -227,6 +227,8 @@ def cases(f):
         ("--cells past an int", ["--cells", "1000000000000"], f.box, "arguments", "must be in [0, --max-cells"),
         ("--max-cells 0", ["--max-cells", "0"], f.box, "arguments", "--max-cells 0: must be in"),
         ("--msh-version 3", ["--msh-version", "3"], f.box, "arguments", "invalid choice"),
+        ("--plot unknown extension", ["--plot", f.path("q.gif")], f.box, "output", "unknown plot extension"),
+        ("--plot in a file's folder", ["--plot", f.path("a_file/q.png")], f.box, "output", "is a file, not a folder"),
         ("--segmentation unknown", ["--segmentation", "sometimes"], f.box, "arguments", "invalid choice"),
         # memory: the grid is estimated before it is allocated
         ("--cell-size 0.0001", ["--cell-size", "0.0001"], f.box, "hex",

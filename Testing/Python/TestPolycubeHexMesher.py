@@ -11,15 +11,17 @@ import unittest
 
 import meshio
 
-from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON
+from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkTriangleFilter
 from vtkmodules.vtkFiltersSources import vtkPlaneSource
 from vtkmodules.vtkIOExodus import vtkExodusIIReader
+from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkIOLegacy import vtkUnstructuredGridReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLUnstructuredGridReader
 
 import polycubehex
 from polycubehex.io import read_surface, write_polydata
+from polycubehex.plot import plot_quality
 
 DATA = os.environ.get("POLYCUBEHEX_DATA_DIR", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
 COMMAND = os.environ.get("POLYCUBEHEX_COMMAND", "polycubehex")
@@ -142,6 +144,29 @@ class Command(unittest.TestCase):
                     self.assertEqual(sum(len(block.data) for block in mesh.cells if block.type == "hexahedron"),
                                      cells)
                     self.assertEqual(len(mesh.points), points)
+
+    def test_quality_plot(self):
+        # --plot draws the scaled Jacobian's and the surface distance's histograms: a 1200 x 400 PNG; the
+        # histograms count every hex and every input point.
+        with tempfile.TemporaryDirectory() as directory:
+            plot, report_path = os.path.join(directory, "quality.png"), os.path.join(directory, "r.json")
+            result = self.run_command(os.path.join(DATA, "parabola.vtp"), "-o", os.path.join(directory, "p.vtu"),
+                                      "--plot", plot, "--report", report_path)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            with open(report_path, encoding="utf-8") as f:
+                self.assertEqual(json.load(f)["plot"], plot)
+            reader = vtkPNGReader()
+            reader.SetFileName(plot)
+            reader.Update()
+            self.assertEqual(reader.GetOutput().GetDimensions()[:2], (1200, 400))
+        surface = read_surface(os.path.join(DATA, "parabola.vtp"))
+        distances = vtkPolyData()
+        grid, report = polycubehex.mesh_surface(surface, surface_distance=distances)
+        with tempfile.TemporaryDirectory() as directory:
+            histograms = plot_quality(os.path.join(directory, "q.svg"), grid, distances)
+            self.assertTrue(os.path.getsize(os.path.join(directory, "q.svg")) > 0)
+        self.assertEqual(histograms["scaled_jacobian"][0].sum(), grid.GetNumberOfCells())
+        self.assertEqual(histograms["surface_distance"][0].sum(), surface.GetNumberOfPoints())
 
     def test_msh_version(self):
         # .msh is Gmsh 4.1 unless --msh-version 2.2 says otherwise (Python.TestFEFormats checks both in full).

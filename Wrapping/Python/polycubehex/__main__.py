@@ -2,6 +2,7 @@
 
   polycubehex INPUT -o OUTPUT [--report REPORT.json] [--cell-size H | --cells N] [--max-cells N] [--no-pillowing]
               [--no-boundary-fitting] [--segmentation auto|always|never] [--msh-version 4.1|2.2]
+              [--surface-distance SURFACE] [--plot QUALITY.png]
   polycubehex skeleton INPUT [-o PREFIX]
 
 The first form runs skeleton, polycube (with SLO pre-segmentation when the polycube without it is not
@@ -25,6 +26,7 @@ from . import vtkCurveSkeleton  # noqa: F401  (the wrapped filter)
 from .femesh import MSH_VERSIONS
 from .io import MESH_EXTENSIONS, SurfaceFileError, read_surface, write_mesh, write_polydata
 from .pipeline import _Messages, mesh_surface
+from .plot import PLOT_EXTENSIONS, plot_quality
 
 
 def _progress_bar(stage):
@@ -160,9 +162,12 @@ def mesh_command(args):
         report["error"] = f"arguments: {problem}"
     elif extension not in MESH_EXTENSIONS:
         report["error"] = f"output: unknown mesh extension '{extension}' (known: {', '.join(MESH_EXTENSIONS)})"
+    elif args.plot and os.path.splitext(args.plot)[1].lower() not in PLOT_EXTENSIONS:
+        report["error"] = (f"output: {args.plot}: unknown plot extension '{os.path.splitext(args.plot)[1]}' "
+                           f"(known: {', '.join(PLOT_EXTENSIONS)})")
     else:
-        unwritable = output_path_error(args.output) or (args.surface_distance and
-                                                         output_path_error(args.surface_distance))
+        unwritable = next((output_path_error(path) for path in (args.output, args.surface_distance, args.plot)
+                           if path and output_path_error(path)), None)
         if unwritable:
             report["error"] = f"output: {unwritable}"
     if report.get("error"):
@@ -176,7 +181,7 @@ def mesh_command(args):
         print(f"polycubehex: {report['error']}", file=sys.stderr)
         _write_report(args.report, report)
         return 2
-    distances = vtkPolyData() if args.surface_distance else None
+    distances = vtkPolyData() if args.surface_distance or args.plot else None
     grid, report = mesh_surface(surface, cell_size=args.cell_size, target_cells=args.cells, max_cells=args.max_cells,
                                 pillowing=not args.no_pillowing, boundary_fitting=not args.no_boundary_fitting,
                                 segmentation=args.segmentation,
@@ -186,10 +191,16 @@ def mesh_command(args):
     if grid is not None:
         try:
             write_mesh(grid, args.output, msh_version=args.msh_version)
-            if distances is not None:
+            if args.surface_distance:
                 write_polydata(distances, args.surface_distance)
         except SurfaceFileError as error:
             report.update(status="failed", error=f"output: {error}")
+    if grid is not None and args.plot and report["status"] == "ok":
+        try:
+            plot_quality(args.plot, grid, distances, title=os.path.basename(args.input))
+            report["plot"] = args.plot
+        except (OSError, ValueError) as error:
+            report.update(status="failed", error=f"output: {args.plot}: could not be drawn ({error})")
     if report["status"] != "ok":
         print(f"polycubehex: {report['error']}", file=sys.stderr)
         _write_report(args.report, report)
@@ -216,7 +227,7 @@ def mesh_command(args):
           f"mean {hexes['mean_scaled_jacobian']:.3f}, {hexes['inverted']} inverted, Hausdorff "
           f"{100 * hexes['hausdorff_relative']:.2f}% of the diagonal (mean distance "
           f"{100 * hexes['mean_distance_relative']:.2f}%), {stages['hex']['seconds']:.2f} s")
-    print(f"wrote        {args.output}" + (f", {args.surface_distance}" if args.surface_distance else "") +
+    print(f"wrote        {args.output}" + "".join(f", {path}" for path in (args.surface_distance, args.plot) if path) +
           (f", {args.report}" if args.report else "") +
           f" ({report['total_seconds']:.2f} s in all)")
     return 0
@@ -271,6 +282,9 @@ def _main(argv):
     parser.add_argument("--surface-distance", metavar="SURFACE",
                         help="also write the input surface (.vtp or .vtk) with point data SurfaceDistance, each "
                              "point's distance to the hex mesh's boundary")
+    parser.add_argument("--plot", metavar="QUALITY.png",
+                        help="also draw histograms of the scaled Jacobian and of the surface distance (.png, .svg "
+                             "or .pdf)")
     parser.add_argument("--cell-size", type=float, default=0.03,
                         help="grid cell edge relative to the polycube's bounding-box diagonal (default 0.03)")
     parser.add_argument("--cells", type=int, default=0, help="about this many grid cells instead of --cell-size")
