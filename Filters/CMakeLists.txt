@@ -2,6 +2,7 @@ set(classes
   vtkCurveSkeleton
   vtkGHBECVTPolycube
   vtkPolycubeHexMesher
+  vtkPolycubeHexPipeline
   vtkSLOSegmentation)
 set(private_headers
   vtkPolycubeHexParallel.h

@@ -11,4 +11,5 @@ paraview_add_plugin(PolycubeHex
     CurveSkeleton.xml
     SLOSegmentation.xml
     GHBECVTPolycube.xml
-    PolycubeHexMesher.xml)
+    PolycubeHexMesher.xml
+    PolycubeHexPipeline.xml)

@@ -25,12 +25,17 @@ add_test(NAME ParaView.TestCurveSkeletonPluginImage
   COMMAND "${POLYCUBEHEX_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestCurveSkeletonPluginImage.py"
     "${plugin}" "${POLYCUBEHEX_DATA_DIR}" "${PROJECT_SOURCE_DIR}/Testing/Baseline/TestCurveSkeletonPluginImage.png"
     "${temporary_dir}")
+add_test(NAME ParaView.TestSurfaceToHexMeshPlugin
+  COMMAND "${POLYCUBEHEX_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestSurfaceToHexMeshPlugin.py"
+    "${plugin}" "${POLYCUBEHEX_DATA_DIR}" "${PROJECT_SOURCE_DIR}/Testing/Baseline/TestSurfaceToHexMeshPlugin.png"
+    "${temporary_dir}")
 set_tests_properties(ParaView.TestCurveSkeletonPlugin ParaView.TestSLOSegmentationPlugin ParaView.TestGHBECVTPolycubePlugin
-  ParaView.TestPolycubeHexMesherPlugin ParaView.TestCurveSkeletonPluginImage PROPERTIES
+  ParaView.TestPolycubeHexMesherPlugin ParaView.TestCurveSkeletonPluginImage ParaView.TestSurfaceToHexMeshPlugin PROPERTIES
   ENVIRONMENT "PYTHONPATH=${python_path}"
   # pvbatch prints Python exceptions but may still exit 0.
   FAIL_REGULAR_EXPRESSION "Traceback|AssertionError")
-set_tests_properties(ParaView.TestCurveSkeletonPluginImage PROPERTIES LABELS rendering)
+set_tests_properties(ParaView.TestCurveSkeletonPluginImage ParaView.TestSurfaceToHexMeshPlugin PROPERTIES
+  LABELS rendering)
 
 # Parallel ParaView: the serial run writes its mesh's figures (a fixture), then two ranks of pvbatch with the surface
 # read on rank 0 and distributed over the ranks, and a 2-rank pvserver with a pvpython client, must give that mesh
