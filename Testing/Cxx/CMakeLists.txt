@@ -22,6 +22,7 @@ polycubehex_filter_test(TestCurveSkeleton ARGS "${data_dir}")
 polycubehex_filter_test(TestCurveSkeletonBadInput)
 polycubehex_filter_test(TestFiltersBadInput ARGS "${data_dir}")
 polycubehex_filter_test(TestPreSegmentationCAD)
+polycubehex_filter_test(TestPolycubeHexPipeline ARGS "${data_dir}")
 polycubehex_filter_test(TestCurveSkeletonSharedData ARGS "${POLYCUBEHEX_SHARED_DATA_DIR}")
 polycubehex_filter_test(TestCurveSkeletonImage
   ARGS "${data_dir}" -V "${baseline_dir}/TestCurveSkeletonImage.png" -T "${temporary_dir}")

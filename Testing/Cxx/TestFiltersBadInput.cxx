@@ -1,12 +1,13 @@
 // Bad input to every PolycubeHex filter, as ParaView or a script would hand it over: each case must give a failed
 // update, an error naming the problem, empty outputs, and no crash (see TestCurveSkeletonBadInput for the surface
-// defects in detail). The surface defects are run through each of the four filters, which share one input check;
+// defects in detail). The surface defects are run through each of the five filters, which share one input check;
 // then what only one filter reads: the skeleton on vtkGHBECVTPolycube's port 1, the polycube arrays and the grid
 // size of vtkPolycubeHexMesher, the parameters of vtkSLOSegmentation.
 #include "FilterTesting.h"
 #include "vtkCurveSkeleton.h"
 #include "vtkGHBECVTPolycube.h"
 #include "vtkPolycubeHexMesher.h"
+#include "vtkPolycubeHexPipeline.h"
 #include "vtkSLOSegmentation.h"
 
 #include <vtkCellArray.h>
@@ -294,7 +295,7 @@ int main(int argc, char* argv[])
 {
   const std::string data = argc > 1 ? argv[1] : ".";
   for (const Factory& make : { Make<vtkCurveSkeleton>(), Make<vtkSLOSegmentation>(), Make<vtkGHBECVTPolycube>(),
-         Make<vtkPolycubeHexMesher>() })
+         Make<vtkPolycubeHexMesher>(), Make<vtkPolycubeHexPipeline>() })
   {
     SurfaceDefects(make);
   }

@@ -37,6 +37,17 @@ set_tests_properties(ParaView.TestCurveSkeletonPlugin ParaView.TestSLOSegmentati
 set_tests_properties(ParaView.TestCurveSkeletonPluginImage ParaView.TestSurfaceToHexMeshPlugin PROPERTIES
   LABELS rendering)
 
+# The Qt client itself, under the same X server: the plugin loads and the one-step filter runs in the GUI.
+find_program(POLYCUBEHEX_PARAVIEW_GUI paraview)
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+if(POLYCUBEHEX_PARAVIEW_GUI)
+  add_test(NAME ParaView.TestSurfaceToHexMeshGUI
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestSurfaceToHexMeshGUI.py"
+      "${POLYCUBEHEX_PARAVIEW_GUI}" "${plugin}" "${POLYCUBEHEX_DATA_DIR}" "${temporary_dir}")
+  set_tests_properties(ParaView.TestSurfaceToHexMeshGUI PROPERTIES ENVIRONMENT "PYTHONPATH=${python_path}"
+    LABELS rendering TIMEOUT 300 FAIL_REGULAR_EXPRESSION "Traceback|AssertionError")
+endif()
+
 # Parallel ParaView: the serial run writes its mesh's figures (a fixture), then two ranks of pvbatch with the surface
 # read on rank 0 and distributed over the ranks, and a 2-rank pvserver with a pvpython client, must give that mesh
 # bit for bit; no rank may log an error.
