@@ -1,10 +1,12 @@
-"""Makes Documentation/method.png, the README's picture of the whole method, from Data/y_tubes.vtp.
+"""Makes the README's pictures: Documentation/method.png, the whole method on Data/y_tubes.vtp, and
+Documentation/quality.png, the quality plot of Data/eared_sphere.vtp's mesh.
 
     PYTHONPATH=build/vtk/lib/python3/dist-packages xvfb-run -a /usr/bin/python3 Documentation/make_pictures.py
 
-Five views side by side, one per stage: the surface, its curve skeleton (with the surface faint), the SLO
-segmentation, the polycube coloured by label, and the hex mesh coloured by scaled Jacobian (the filters' defaults
-throughout). Rendering needs an X display (Xvfb will do): VTK 9.1 on Debian renders through GLX only.
+method.png: five views side by side, one per stage: the surface, its curve skeleton (with the surface faint), the
+SLO segmentation, the polycube coloured by label, and the hex mesh coloured by scaled Jacobian (the filters'
+defaults throughout). Rendering needs an X display (Xvfb will do): VTK 9.1 on Debian renders through GLX only.
+quality.png: what `polycubehex Data/eared_sphere.vtp -o mesh.vtu --plot quality.png` draws.
 """
 
 import os
@@ -134,5 +136,17 @@ def main():
     writer.Write()
 
 
+def quality_plot():
+    from polycubehex.io import read_surface
+    from polycubehex.plot import plot_quality
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+
+    distances = vtkPolyData()
+    grid, report = polycubehex.mesh_surface(read_surface(os.path.join(HERE, "../Data/eared_sphere.vtp")),
+                                            surface_distance=distances)
+    plot_quality(os.path.join(HERE, "quality.png"), grid, distances, title="eared_sphere.vtp")
+
+
 if __name__ == "__main__":
     main()
+    quality_plot()

@@ -2,11 +2,11 @@
 compared with Testing/Baseline/TestCurveSkeletonPluginImage.png by vtkTesting.
 
 Usage: pvbatch TestCurveSkeletonPluginImage.py PLUGIN DATA_DIR BASELINE TEMP_DIR"""
-import os
 import sys
 
 from paraview.simple import *  # noqa: F401,F403
-from vtkmodules.vtkTestingRendering import vtkTesting
+
+from plugin_testing import check_image, image_view
 
 plugin, data, baseline, temporary = sys.argv[1:5]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -15,14 +15,7 @@ reader = XMLPolyDataReader(FileName=[data + "/y_tubes.vtp"])
 skeleton = CurveSkeleton(Input=reader)
 tubes = Tube(Input=OutputPort(skeleton, 0), Radius=0.02, NumberofSides=12)
 
-view = CreateView("RenderView")
-view.ViewSize = [400, 400]
-view.OrientationAxesVisibility = 0
-view.Background = [1.0, 1.0, 1.0]
-try:
-    view.UseColorPaletteForBackground = 0
-except AttributeError:
-    pass
+view = image_view()
 surface_display = Show(OutputPort(skeleton, 1), view)
 ColorBy(surface_display, ("POINTS", None))
 surface_display.DiffuseColor = [0.6, 0.7, 0.9]
@@ -38,12 +31,5 @@ view.CameraViewUp = [0.0, 1.0, 0.0]
 view.ResetCamera()
 Render(view)
 
-image = os.path.join(temporary, "TestCurveSkeletonPluginImage.png")
-SaveScreenshot(image, view, ImageResolution=[400, 400])
-testing = vtkTesting()
-for argument in ("-V", baseline, "-T", temporary):
-    testing.AddArgument(argument)
-result = testing.RegressionTest(image, 10.0)
-if result != vtkTesting.PASSED:
-    raise AssertionError(f"image differs from {baseline} (candidate in {temporary})")
+check_image(view, "TestCurveSkeletonPluginImage", baseline, temporary)
 print("TestCurveSkeletonPluginImage: image matches the baseline")

@@ -4,15 +4,13 @@ distance; its properties are documented and in the Polycube menu; an open surfac
 the mesh coloured by ScaledJacobian is compared with Testing/Baseline/TestSurfaceToHexMeshPlugin.png by vtkTesting.
 
 Usage: pvbatch TestSurfaceToHexMeshPlugin.py PLUGIN DATA_DIR BASELINE TEMP_DIR"""
-import os
 import sys
 
 from paraview.simple import *  # noqa: F401,F403
 from paraview import servermanager
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkTestingRendering import vtkTesting
 
-from plugin_testing import check, check_proxy_definition, expect_error
+from plugin_testing import check, check_image, check_proxy_definition, expect_error, image_view
 
 plugin, data, baseline, temporary = sys.argv[1:5]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -48,14 +46,7 @@ check((vtk_to_numpy(chained.GetCells().GetConnectivityArray()) ==
 # An open surface: the skeleton stage says why, and both outputs are empty.
 expect_error(SurfaceToHexMesh(Input=Plane()), "skeleton: The input is not a closed", (0, 1))
 
-view = CreateView("RenderView")
-view.ViewSize = [400, 400]
-view.OrientationAxesVisibility = 0
-view.Background = [1.0, 1.0, 1.0]
-try:
-    view.UseColorPaletteForBackground = 0
-except AttributeError:
-    pass
+view = image_view()
 display = Show(OutputPort(one_step, 0), view)
 check(list(display.ColorArrayName) == ["CELLS", "ScaledJacobian"], f"coloured by {list(display.ColorArrayName)}")
 check(display.Representation == "Surface With Edges", f"representation {display.Representation}")
@@ -74,11 +65,5 @@ view.CameraViewUp = [0.0, 1.0, 0.0]
 view.CameraViewAngle = 30.0
 Render(view)
 
-image = os.path.join(temporary, "TestSurfaceToHexMeshPlugin.png")
-SaveScreenshot(image, view, ImageResolution=[400, 400])
-testing = vtkTesting()
-for argument in ("-V", baseline, "-T", temporary):
-    testing.AddArgument(argument)
-if testing.RegressionTest(image, 10.0) != vtkTesting.PASSED:
-    raise AssertionError(f"image differs from {baseline} (candidate in {temporary})")
+check_image(view, "TestSurfaceToHexMeshPlugin", baseline, temporary)
 print("TestSurfaceToHexMeshPlugin: all checks passed, image matches the baseline")

@@ -47,3 +47,31 @@ def expect_error(proxy, text, ports=(0,)):
     check(any(text in e for e in errors), f"expected an error with '{text}', got: {errors}")
     for port in ports:
         check(servermanager.Fetch(proxy, idx=port).GetNumberOfPoints() == 0, f"{text}: output {port} is not empty")
+
+
+def image_view(size=400):
+    """A render view for an image regression: white, without the orientation axes."""
+    from paraview.simple import CreateView
+    view = CreateView("RenderView")
+    view.ViewSize = [size, size]
+    view.OrientationAxesVisibility = 0
+    view.Background = [1.0, 1.0, 1.0]
+    try:
+        view.UseColorPaletteForBackground = 0
+    except AttributeError:
+        pass
+    return view
+
+
+def check_image(view, name, baseline, temporary, threshold=10.0):
+    """Saves the view as TEMPORARY/NAME.png and compares it with the baseline by vtkTesting."""
+    import os
+    from paraview.simple import SaveScreenshot
+    from vtkmodules.vtkTestingRendering import vtkTesting
+    image = os.path.join(temporary, name + ".png")
+    SaveScreenshot(image, view, ImageResolution=list(view.ViewSize))
+    testing = vtkTesting()
+    for argument in ("-V", baseline, "-T", temporary):
+        testing.AddArgument(argument)
+    check(testing.RegressionTest(image, threshold) == vtkTesting.PASSED,
+          f"image differs from {baseline} (candidate in {temporary})")
