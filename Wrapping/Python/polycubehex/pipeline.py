@@ -69,6 +69,16 @@ def _frames(labeled):
     return "world" if identity else "pose"
 
 
+HEX_STEPS = ("grid", "mapping", "pillowing", "smoothing", "quality")
+
+
+def _step_seconds(grid):
+    """vtkPolycubeHexMesher's Seconds field data by step (grid of the kept attempt and its quantization, mapping,
+    pillowing, smoothing, quality measures)."""
+    seconds = grid.GetFieldData().GetArray("Seconds")
+    return {step: seconds.GetValue(k) for k, step in enumerate(HEX_STEPS)} if seconds is not None else {}
+
+
 def _bounding_box_diagonal(data):
     b = data.GetBounds()
     return ((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) ** 0.5
@@ -169,6 +179,7 @@ def mesh_surface(surface, cell_size=0.03, target_cells=0, pillowing=True, segmen
             "mean_distance_relative": _field(grid, "RelativeMeanDistance"),
             "crease_deviation": _field(grid, "CreaseDeviation"),
             "crease_deviation_relative": _field(grid, "RelativeCreaseDeviation"),
+            "step_seconds": _step_seconds(grid),
         }
         if surface_distance is not None:
             surface_distance.DeepCopy(mesher.GetOutputDataObject(2))
