@@ -358,6 +358,8 @@ int vtkPolycubeHexMesher::RequestData(
     polycubehex::AddFieldValue(field, "GridCells", result.GridHexes);
     polycubehex::AddFieldValues(field, "Seconds",
       { result.Seconds[0], result.Seconds[1], result.Seconds[2], result.Seconds[3], qualitySeconds });
+    polycubehex::AddFieldValues(field, "SmoothingSeconds",
+      std::vector<double>(result.SmoothingSteps.begin(), result.SmoothingSteps.end()));
   }
   this->UpdateProgress(1.0);
   return 1;

@@ -20,8 +20,9 @@
  * (divided by the input's bounding-box diagonal), `CellSize` (the one used: when a grid leaves an inverted hex
  * or one below AcceptableScaledJacobian, or the polycube folds on the lattice, grids of 0.85, 0.7, 0.6 and 0.5
  * times it are tried and the first without either kept, else the best), `GridAttempts` (how many grids were
- * made, the kept one among them), `GridCells` (before pillowing) and `Seconds` (quantization and grid, mapping,
- * pillowing, smoothing, quality).
+ * made, the kept one among them), `GridCells` (before pillowing), `Seconds` (quantization and grid, mapping,
+ * pillowing, smoothing, quality) and `SmoothingSeconds` (the smoothing's steps: Laplacian sweeps, optimization,
+ * relaxation for the mean, relaxation for the minimum, climb of the mean, boundary fitting).
  * Output port 1 "Parametric Hex Mesh": the same hexes at `ParametricCoordinates` (polycube coordinates).
  * Output port 2 "Surface Distance": the input surface (checked) with point data `SurfaceDistance`, each point's
  * distance to the hex mesh's boundary, to show where the mesh misses the shape. All three carry field data

@@ -73,6 +73,14 @@ class MeshSurface(unittest.TestCase):
         self.assertGreater(stages["skeleton"]["nodes"], 0)
         self.assertEqual(stages["segmentation"]["segments"], 0)  # valid without it: not run ("auto")
         self.assertLessEqual(sum(s["seconds"] for s in stages.values()), self.report["total_seconds"])
+        # The hex stage's steps, and the smoothing's steps within its smoothing, in the mesh's field data's order.
+        steps, smoothing = hexes["step_seconds"], hexes["smoothing_seconds"]
+        self.assertEqual(list(steps), ["grid", "mapping", "pillowing", "smoothing", "quality"])
+        self.assertEqual(list(smoothing), ["laplacian", "optimization", "mean_relaxation", "minimum_relaxation",
+                                           "mean_climb", "boundary_fitting"])
+        self.assertTrue(all(value >= 0.0 for value in list(steps.values()) + list(smoothing.values())))
+        self.assertLessEqual(sum(steps.values()), stages["hex"]["seconds"])
+        self.assertLessEqual(sum(smoothing.values()), steps["smoothing"] * (1 + 1e-9))
 
     def test_progress_per_stage(self):
         self.assertEqual([s for i, s in enumerate(self.stages) if i == 0 or self.stages[i - 1] != s],

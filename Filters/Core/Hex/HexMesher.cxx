@@ -91,7 +91,7 @@ HexMesherResult MeshPolycubeOnce(const TriangleMesh& input, const std::vector<Ve
   ReportProgress(progress, 0.25);
 
   SmoothHexMesh(grid, map, input, topology, parameters.Smoothing,
-    [&](double f) { ReportProgress(progress, 0.25 + 0.75 * f); });
+    [&](double f) { ReportProgress(progress, 0.25 + 0.75 * f); }, &result.SmoothingSteps);
   result.Seconds[3] = lap();
 
   for (Vec3& p : parametric)

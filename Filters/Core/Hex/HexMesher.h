@@ -43,6 +43,7 @@ struct HexMesherResult
   double EstimatedCells = 0.0;
   std::string Error;               ///< names the stage and the reason; empty on success
   double Seconds[4] = { 0, 0, 0, 0 }; ///< quantization + grid, mapping, pillowing, smoothing
+  SmoothingSeconds SmoothingSteps{};  ///< the smoothing's steps (SmoothingStepNames)
 };
 
 /**

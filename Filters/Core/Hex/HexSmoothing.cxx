@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -758,10 +759,18 @@ void HexSmoother::FitBoundary()
 } // namespace
 
 int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, const MeshTopology& topology,
-  const HexSmoothingParameters& parameters, const ProgressCallback& progress)
+  const HexSmoothingParameters& parameters, const ProgressCallback& progress, SmoothingSeconds* seconds)
 {
+  SmoothingSeconds steps{};
+  auto start = std::chrono::steady_clock::now();
+  auto lap = [&](int step) {
+    const auto now = std::chrono::steady_clock::now();
+    steps[step] = std::chrono::duration<double>(now - start).count();
+    start = now;
+  };
   HexSmoother smoother(mesh, map, input, topology, parameters, progress);
   smoother.LaplacianSweeps();
+  lap(0);
   // Two passes, each first unlocking the crease vertices around the hexes still inverted (validity first); the
   // second only if some still are. A fold that single moves cannot undo is then untangled as a whole
   // (HexUntangling.h), boundary fixed, and the optimization climbs once more.
@@ -777,15 +786,29 @@ int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, 
     smoother.Optimize(true);
     if (parameters.StopWhenInverted && CountInvertedHexes(mesh) > 0)
     {
+      lap(1);
       smoother.Report(1.0);
+      if (seconds)
+      {
+        *seconds = steps;
+      }
       return smoother.Kept;
     }
   }
+  lap(1);
   smoother.Relax(true, MaxMeanRelaxRounds, 0);
+  lap(2);
   smoother.Relax(false, MaxRelaxRounds, MaxMeanRelaxRounds);
+  lap(3);
   smoother.ClimbMean(false);
+  lap(4);
   smoother.FitBoundary();
+  lap(5);
   smoother.Report(1.0);
+  if (seconds)
+  {
+    *seconds = steps;
+  }
   return smoother.Kept;
 }
 

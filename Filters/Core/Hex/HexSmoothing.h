@@ -27,6 +27,8 @@
 #include "Hex/ParametricMapping.h"
 #include "Common/Progress.h"
 
+#include <array>
+
 namespace polycubehex
 {
 
@@ -48,9 +50,17 @@ struct HexSmoothingParameters
   bool StopWhenInverted = false;
 };
 
+/// The smoothing's steps, in order, as SmoothHexMesh times them.
+constexpr int NumberOfSmoothingSteps = 6;
+constexpr const char* SmoothingStepNames[NumberOfSmoothingSteps] = { "laplacian", "optimization",
+  "mean_relaxation", "minimum_relaxation", "mean_climb", "boundary_fitting" };
+using SmoothingSeconds = std::array<double, NumberOfSmoothingSteps>;
+
+/// @param seconds when given, gets each step's wall seconds (SmoothingStepNames; the optimization includes the
+///   untangling).
 /// @return the number of vertex moves kept.
 int SmoothHexMesh(HexMesh& mesh, ParametricMap& map, const TriangleMesh& input, const MeshTopology& topology,
-  const HexSmoothingParameters& parameters, const ProgressCallback& progress = {});
+  const HexSmoothingParameters& parameters, const ProgressCallback& progress = {}, SmoothingSeconds* seconds = nullptr);
 
 } // namespace polycubehex
 

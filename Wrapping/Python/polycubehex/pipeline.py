@@ -70,13 +70,20 @@ def _frames(labeled):
 
 
 HEX_STEPS = ("grid", "mapping", "pillowing", "smoothing", "quality")
+SMOOTHING_STEPS = ("laplacian", "optimization", "mean_relaxation", "minimum_relaxation", "mean_climb",
+                   "boundary_fitting")
+
+
+def _values(grid, name, keys):
+    """A field data array of the mesh as a dict by `keys`, or {} without it."""
+    values = grid.GetFieldData().GetArray(name)
+    return {key: values.GetValue(k) for k, key in enumerate(keys)} if values is not None else {}
 
 
 def _step_seconds(grid):
     """vtkPolycubeHexMesher's Seconds field data by step (grid of the kept attempt and its quantization, mapping,
     pillowing, smoothing, quality measures)."""
-    seconds = grid.GetFieldData().GetArray("Seconds")
-    return {step: seconds.GetValue(k) for k, step in enumerate(HEX_STEPS)} if seconds is not None else {}
+    return _values(grid, "Seconds", HEX_STEPS)
 
 
 def _bounding_box_diagonal(data):
@@ -180,6 +187,7 @@ def mesh_surface(surface, cell_size=0.03, target_cells=0, pillowing=True, segmen
             "crease_deviation": _field(grid, "CreaseDeviation"),
             "crease_deviation_relative": _field(grid, "RelativeCreaseDeviation"),
             "step_seconds": _step_seconds(grid),
+            "smoothing_seconds": _values(grid, "SmoothingSeconds", SMOOTHING_STEPS),
         }
         if surface_distance is not None:
             surface_distance.DeepCopy(mesher.GetOutputDataObject(2))
