@@ -19,12 +19,14 @@ import meshio
 import numpy
 
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkCommonDataModel import vtkDataObjectTreeIterator
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import VTK_TETRA, vtkDataObjectTreeIterator, vtkUnstructuredGrid
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 from vtkmodules.vtkIOExodus import vtkExodusIIReader
 
 import polycubehex
 from polycubehex.femesh import ABAQUS_FACE, HEX_FACES, boundary_faces
+from polycubehex.filecheck import SurfaceFileError
 from polycubehex.io import read_surface, write_mesh
 
 DATA = os.environ.get("POLYCUBEHEX_DATA_DIR", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
@@ -86,6 +88,26 @@ class BoundaryFaces(unittest.TestCase):
         for face, nodes in enumerate(HEX_FACES):
             inward = C3D8_FACES[ABAQUS_FACE[face]][::-1]
             self.assertIn(tuple(nodes), [tuple(inward[k:] + inward[:k]) for k in range(4)])
+
+
+class NotAHexMesh(unittest.TestCase):
+    def test_refused_with_the_reason(self):
+        # A grid of tetrahedra, or none at all, is a named error for every finite-element format, and no file.
+        tetrahedra = vtkUnstructuredGrid()
+        points = vtkPoints()
+        for p in ((0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)):
+            points.InsertNextPoint(p)
+        tetrahedra.SetPoints(points)
+        tetrahedra.InsertNextCell(VTK_TETRA, 4, [0, 1, 2, 3])
+        with tempfile.TemporaryDirectory() as folder:
+            for grid, reason in ((tetrahedra, "cells other than hexahedra"), (vtkUnstructuredGrid(), "no cells")):
+                for extension in (".inp", ".msh", ".bdf", ".mesh", ".e"):
+                    path = os.path.join(folder, "m" + extension)
+                    with self.subTest(extension=extension, reason=reason):
+                        with self.assertRaises(SurfaceFileError) as raised:
+                            write_mesh(grid, path)
+                        self.assertIn(reason, str(raised.exception))
+                        self.assertFalse(os.path.exists(path))
 
 
 class Formats(unittest.TestCase):
