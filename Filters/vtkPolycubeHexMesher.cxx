@@ -25,7 +25,6 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <chrono>
@@ -242,14 +241,8 @@ int vtkPolycubeHexMesher::RequestData(
   }
   if (valid->GetTuple1(0) != 1.0)
   {
-    std::string reasons;
-    if (auto* why = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("InvalidReasons")))
-    {
-      for (vtkIdType i = 0; i < why->GetNumberOfValues(); ++i)
-      {
-        reasons += (reasons.empty() ? ": " : "; ") + why->GetValue(i);
-      }
-    }
+    const std::string why = polycubehex::InvalidReasons(input->GetFieldData());
+    const std::string reasons = why.empty() ? "" : ": " + why;
     vtkErrorMacro("The input polycube is not valid (PolycubeValid = 0" << reasons
                                                                        << "); no hex mesh is made from it.");
     return 0;

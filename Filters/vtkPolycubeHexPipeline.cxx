@@ -19,7 +19,6 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
-#include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <chrono>
@@ -80,19 +79,6 @@ bool IsValid(vtkGHBECVTPolycube* polycube)
 {
   vtkDataArray* valid = polycube->GetOutput(0)->GetFieldData()->GetArray("PolycubeValid");
   return valid && valid->GetNumberOfTuples() > 0 && valid->GetTuple1(0) == 1.0;
-}
-
-std::string InvalidReasons(vtkPolyData* labeled)
-{
-  std::string reasons;
-  if (auto* why = vtkStringArray::SafeDownCast(labeled->GetFieldData()->GetAbstractArray("InvalidReasons")))
-  {
-    for (vtkIdType i = 0; i < why->GetNumberOfValues(); ++i)
-    {
-      reasons += (reasons.empty() ? "" : "; ") + why->GetValue(i);
-    }
-  }
-  return reasons;
 }
 
 } // namespace
@@ -219,7 +205,7 @@ int vtkPolycubeHexPipeline::RequestData(
   }
   if (!IsValid(polycube))
   {
-    vtkErrorMacro("polycube: no valid polycube (" << InvalidReasons(polycube->GetOutput(0)) << ")");
+    vtkErrorMacro("polycube: no valid polycube (" << polycubehex::InvalidReasons(polycube->GetOutput(0)->GetFieldData()) << ")");
     return 0;
   }
 

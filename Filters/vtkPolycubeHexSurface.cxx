@@ -13,6 +13,7 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkStringArray.h>
 #include <vtkPolyData.h>
 #include <vtkTriangleFilter.h>
 
@@ -256,6 +257,19 @@ void AddFieldValues(vtkFieldData* field, const char* name, const std::vector<dou
     array->InsertNextValue(v);
   }
   field->AddArray(array);
+}
+
+std::string InvalidReasons(vtkFieldData* field)
+{
+  std::string reasons;
+  if (auto* why = vtkStringArray::SafeDownCast(field->GetAbstractArray("InvalidReasons")))
+  {
+    for (vtkIdType i = 0; i < why->GetNumberOfValues(); ++i)
+    {
+      reasons += (reasons.empty() ? "" : "; ") + why->GetValue(i);
+    }
+  }
+  return reasons;
 }
 
 void BuildSurfaceOutput(vtkPolyData* input, const CheckedSurface& surface, vtkPolyData* output)

@@ -18,6 +18,7 @@
 #include <vtkSmartPointer.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 class vtkAlgorithm;
@@ -65,6 +66,9 @@ void AddFieldValue(vtkFieldData* field, const char* name, int value);
 
 /// Adds a double array with `values` as its tuples (one component) to field data.
 void AddFieldValues(vtkFieldData* field, const char* name, const std::vector<double>& values);
+
+/// A polycube's field data `InvalidReasons` (vtkGHBECVTPolycube) joined by "; ", empty without it.
+std::string InvalidReasons(vtkFieldData* field);
 
 /**
  * Refines `surface` losslessly where one triangle's two-ring covers more than `maximumFraction` of its area

@@ -166,8 +166,8 @@ def mesh_command(args):
         report["error"] = (f"output: {args.plot}: unknown plot extension '{os.path.splitext(args.plot)[1]}' "
                            f"(known: {', '.join(PLOT_EXTENSIONS)})")
     else:
-        unwritable = next((output_path_error(path) for path in (args.output, args.surface_distance, args.plot)
-                           if path and output_path_error(path)), None)
+        problems = (output_path_error(path) for path in (args.output, args.surface_distance, args.plot) if path)
+        unwritable = next((problem for problem in problems if problem), None)
         if unwritable:
             report["error"] = f"output: {unwritable}"
     if report.get("error"):

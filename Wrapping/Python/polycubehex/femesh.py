@@ -28,9 +28,10 @@ import os
 import numpy
 
 from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray, vtk_to_numpy
-from vtkmodules.vtkCommonCore import vtkPoints
-from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, VTK_QUAD, VTK_VERTEX, vtkCellArray, vtkCompositeDataSet,
+from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, VTK_QUAD, VTK_VERTEX, vtkCompositeDataSet,
                                            vtkMultiBlockDataSet, vtkUnstructuredGrid)
+
+from .filecheck import cell_array, vtk_points_of
 
 FE_EXTENSIONS = (".inp", ".msh", ".bdf", ".mesh", ".e", ".exo")
 MSH_VERSIONS = ("4.1", "2.2")
@@ -169,14 +170,8 @@ def _write_medit(path, points, hexes, boundary, jacobians):
 
 def _unstructured(points, cells, cell_type):
     grid = vtkUnstructuredGrid()
-    vtk_points = vtkPoints()
-    vtk_points.SetData(numpy_to_vtk(numpy.ascontiguousarray(points), deep=1))
-    grid.SetPoints(vtk_points)
-    size = cells.shape[1]
-    connectivity = vtkCellArray()
-    connectivity.SetData(numpy_to_vtkIdTypeArray(numpy.arange(0, cells.size + 1, size, dtype=numpy.int64), deep=1),
-                         numpy_to_vtkIdTypeArray(numpy.ascontiguousarray(cells, dtype=numpy.int64).ravel(), deep=1))
-    grid.SetCells(cell_type, connectivity)
+    grid.SetPoints(vtk_points_of(points))
+    grid.SetCells(cell_type, cell_array([cells]))
     return grid
 
 

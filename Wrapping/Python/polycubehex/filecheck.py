@@ -145,14 +145,17 @@ def read_ply(path):
                                               if block.type in ("triangle", "quad", "polygon")])
 
 
-def polydata_from_arrays(points, polygons):
-    """A vtkPolyData from a (n, 3) point array and arrays of polygons (one (m, k) array per polygon size k), as read:
-    read_surface checks it (check_surface) like every other reader's output."""
-    points = numpy.ascontiguousarray(points)
+def vtk_points_of(points):
+    """A vtkPoints of a (n, 3) array (copied)."""
     vtk_points = vtkPoints()
-    vtk_points.SetData(numpy_to_vtk(points, deep=True))
+    vtk_points.SetData(numpy_to_vtk(numpy.ascontiguousarray(points), deep=True))
+    return vtk_points
+
+
+def cell_array(blocks):
+    """A vtkCellArray of cell blocks, one (m, k) index array per cell size k, in order."""
     offsets, connectivity, start = [numpy.zeros(1, numpy.int64)], [], 0
-    for block in polygons:
+    for block in blocks:
         block = numpy.asarray(block, dtype=numpy.int64)
         connectivity.append(block.ravel())
         offsets.append(start + block.shape[1] * numpy.arange(1, len(block) + 1))
@@ -161,9 +164,15 @@ def polydata_from_arrays(points, polygons):
     cells.SetData(numpy_to_vtkIdTypeArray(numpy.concatenate(offsets).astype(numpy.int64), deep=True),
                   numpy_to_vtkIdTypeArray(numpy.concatenate(connectivity or [numpy.zeros(0, numpy.int64)]),
                                           deep=True))
+    return cells
+
+
+def polydata_from_arrays(points, polygons):
+    """A vtkPolyData from a (n, 3) point array and arrays of polygons (one (m, k) array per polygon size k), as read:
+    read_surface checks it (check_surface) like every other reader's output."""
     surface = vtkPolyData()
-    surface.SetPoints(vtk_points)
-    surface.SetPolys(cells)
+    surface.SetPoints(vtk_points_of(points))
+    surface.SetPolys(cell_array(polygons))
     return surface
 
 

@@ -69,6 +69,8 @@ def _frames(labeled):
     return "world" if identity else "pose"
 
 
+# vtkPolycubeHexMesher's Seconds (the kept grid and its quantization, mapping, pillowing, smoothing, quality
+# measures) and SmoothingSeconds, by step.
 HEX_STEPS = ("grid", "mapping", "pillowing", "smoothing", "quality")
 SMOOTHING_STEPS = ("laplacian", "optimization", "mean_relaxation", "minimum_relaxation", "mean_climb",
                    "boundary_fitting")
@@ -78,12 +80,6 @@ def _values(grid, name, keys):
     """A field data array of the mesh as a dict by `keys`, or {} without it."""
     values = grid.GetFieldData().GetArray(name)
     return {key: values.GetValue(k) for k, key in enumerate(keys)} if values is not None else {}
-
-
-def _step_seconds(grid):
-    """vtkPolycubeHexMesher's Seconds field data by step (grid of the kept attempt and its quantization, mapping,
-    pillowing, smoothing, quality measures)."""
-    return _values(grid, "Seconds", HEX_STEPS)
 
 
 def _bounding_box_diagonal(data):
@@ -186,7 +182,7 @@ def mesh_surface(surface, cell_size=0.03, target_cells=0, pillowing=True, segmen
             "mean_distance_relative": _field(grid, "RelativeMeanDistance"),
             "crease_deviation": _field(grid, "CreaseDeviation"),
             "crease_deviation_relative": _field(grid, "RelativeCreaseDeviation"),
-            "step_seconds": _step_seconds(grid),
+            "step_seconds": _values(grid, "Seconds", HEX_STEPS),
             "smoothing_seconds": _values(grid, "SmoothingSeconds", SMOOTHING_STEPS),
         }
         if surface_distance is not None:
